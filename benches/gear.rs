@@ -73,7 +73,8 @@ fn rig_step(c: &mut Criterion) {
     let mut rig = TestRig::new(RigSpec {
         mesh,
         pinions: PINIONS,
-        spacing_pitches: 13,
+        spacing_pitches: 13.0,
+        start_travel: 0.0,
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
         carriage: Carriage::Free { mass: 40000.0 },

@@ -293,6 +293,27 @@ pub fn drilling(r: &Record) -> MetricSet {
     ]
 }
 
+/// Force-control metrics (issue 4), from channel `mesh_force_per_pinion` (the mean over the
+/// engaged pinions, up positive): the largest pull and push per pinion and the load reversals
+/// (sign changes outside a band of 1 % of the largest force,
+/// [`crate::gear::loads::loaded_sign_changes`]).
+pub fn force_control(r: &Record) -> MetricSet {
+    let f = channel(r, "mesh_force_per_pinion");
+    let pull = f.iter().copied().fold(0.0, f64::max);
+    let push = f.iter().copied().fold(0.0, f64::min);
+    vec![
+        ("mesh_force_pull_max", Metric::of(pull, "N")),
+        ("mesh_force_push_max", Metric::of(-push, "N")),
+        (
+            "load_reversals",
+            Metric::of(
+                crate::gear::loads::loaded_sign_changes(f, 0.01 * peak_abs(f)) as f64,
+                "1",
+            ),
+        ),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

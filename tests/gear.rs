@@ -187,7 +187,8 @@ fn rig(mesh: GearMesh, pinions: usize, carriage: Carriage) -> TestRig {
     TestRig::new(RigSpec {
         mesh,
         pinions,
-        spacing_pitches: 13,
+        spacing_pitches: 13.0,
+        start_travel: 0.0,
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
         carriage,
@@ -361,18 +362,23 @@ fn load_reversal_scenario_loads_and_reverses_twice() {
     let gear = s.gear.as_ref().unwrap();
     let mesh = GearMesh::new(gear.geometry(), gear.coupling()).unwrap();
     assert!((mesh.geometry.pitch_radius() - s.rig.pitch_radius).abs() < 1e-12);
-    let Operation::Drilling {
-        pinion_force: Some(f),
-        ..
+    let Operation::ForceControl {
+        pinion_force: f, ..
     } = s.operation
     else {
-        panic!("load_reversal drives the pinion force");
+        panic!("load_reversal is force-controlled");
     };
-    // Quasi-static net mesh force on the carriage: the top-drive weight less the push-down.
-    let w = s.rig.top_drive_mass * s.simulation.gravity;
+    // It starts holding the hanging string: m_t g plus the buoyed weight of pipe and BHA,
+    // computed here from the scenario's masses (1 N: the TOML gives whole newtons).
+    let p = rackdrill::scenario::StringProperties::of(&s);
+    let g = s.simulation.gravity;
+    let hold = (s.rig.top_drive_mass + p.pipe_mass + s.drillstring.bha_mass) * g
+        - p.pipe_buoyancy
+        - p.bha_buoyancy;
+    assert!((f.at(0.0) - hold).abs() < 1.0, "{} vs {hold}", f.at(0.0));
     let n = 12_500;
-    let mesh_force = (0..=n).map(|i| w - f.at(s.simulation.duration * i as f64 / n as f64));
-    assert_eq!(sign_changes(mesh_force), 2);
+    let command = (0..=n).map(|i| f.at(s.simulation.duration * i as f64 / n as f64));
+    assert_eq!(sign_changes(command), 2);
 }
 
 #[test]

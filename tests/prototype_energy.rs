@@ -17,6 +17,7 @@ fn released_string(n: usize) -> PrototypeParams {
         gravity: 9.81,
         substep: None,
         start: Start::Unstretched,
+        gear: None,
     }
 }
 

@@ -6,6 +6,7 @@ use rackdrill::prototype::lumped_chain::fundamental_mode;
 use rackdrill::prototype::model::{
     Drive, MotorParams, MudParams, Operation, Prototype, PrototypeParams, Start,
 };
+use rackdrill::scenario::ForceProfile;
 
 const G: f64 = 9.81;
 
@@ -199,7 +200,7 @@ fn push_down_reaches_the_force_balance_rate_of_penetration() {
     let k_rock = 1e7;
     let mut params = damped(
         Operation::PushDown {
-            pinion_force: 0.0,
+            pinion_force: ForceProfile::Constant { value: 0.0 },
             rock_resistance: k_rock,
         },
         Drive::Motors(MotorParams {
@@ -213,7 +214,7 @@ fn push_down_reaches_the_force_balance_rate_of_penetration() {
         + (s.linear_mass * s.length + s.bha_mass) * G * buoyancy_factor();
     let f_p = 0.8 * weight;
     params.operation = Operation::PushDown {
-        pinion_force: f_p,
+        pinion_force: ForceProfile::Constant { value: f_p },
         rock_resistance: k_rock,
     };
     let mut p = Prototype::new(params).unwrap();

@@ -161,7 +161,7 @@ fn cli_urdf_round_trip_with_the_scenarios_elements() {
     let back = urdf_rs::read_from_string(&String::from_utf8(out.stdout).unwrap()).unwrap();
     let s = Scenario::load(&path).unwrap();
     assert_eq!(s.drillstring.elements, 37);
-    let p = params(&s, Fidelity::VERIFICATION);
+    let p = params(&s, Fidelity::VERIFICATION).unwrap();
     let robot = rig_robot(&p.rig, &p.string).unwrap();
     let names = |r: &urdf_rs::Robot| -> (Vec<String>, Vec<(String, String, String)>) {
         (

@@ -1,7 +1,9 @@
 //! The model-agreement suite (issue 5): every validation case, each row with a tolerance must
 //! pass, so `cargo test` fails when a change breaks agreement.
 
-use rackdrill::validation::{CASES, Comparison, run_case};
+use rackdrill::cli::shipped_scenario;
+use rackdrill::scenario::Scenario;
+use rackdrill::validation::{CASES, Comparison, convergence, run_case};
 
 fn check(name: &str) {
     let (case, _) = run_case(name).unwrap();
@@ -41,12 +43,9 @@ fn drilling_start_agrees() {
 #[test]
 fn convergence_is_second_order_and_below_a_thousandth_at_512() {
     // Linear elements: eigenvalue error O(h^2); the issue asks for < 0.1 % at n = 512.
-    let (case, _) = run_case("tripping_out").unwrap();
-    let conv: Vec<_> = case
-        .metrics
-        .iter()
-        .filter(|r| r.comparison == Comparison::Convergence)
-        .collect();
+    let s = Scenario::load(&shipped_scenario("tripping_out.toml")).unwrap();
+    let conv = convergence::rows(&s);
+    assert!(conv.iter().all(|r| r.comparison == Comparison::Convergence));
     assert_eq!(conv.len(), 10, "n = 1 .. 512");
     let last = conv.last().unwrap();
     assert!(last.rel_error.unwrap() < 1e-3);
@@ -57,6 +56,14 @@ fn convergence_is_second_order_and_below_a_thousandth_at_512() {
 }
 
 #[test]
+fn load_reversal_agrees() {
+    check("load_reversal");
+}
+
+#[test]
 fn every_case_is_listed() {
-    assert_eq!(CASES, &["derrick", "tripping_out", "drilling_start"]);
+    assert_eq!(
+        CASES,
+        &["derrick", "tripping_out", "drilling_start", "load_reversal"]
+    );
 }

@@ -5,6 +5,7 @@ pub mod chain;
 pub mod continuum;
 pub mod derrick;
 pub mod drilling;
+pub mod force_control;
 pub mod run;
 pub mod tridiag;
 pub mod tripping;

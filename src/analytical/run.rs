@@ -2,12 +2,13 @@
 
 use super::chain::ChainParams;
 use super::drilling::DrillingParams;
+use super::force_control::{ForceControl, reversals};
 use super::tripping::{self, HoistProfile, TopMotion, TrippingModel, TrippingParams};
 use crate::integrate::{IntegrationError, OutputClock, rk4};
 use crate::metrics;
 use crate::output::RunOutput;
 use crate::record::Record;
-use crate::scenario::{Operation, Scenario, StringProperties};
+use crate::scenario::{ForceProfile, Operation, Scenario, StringProperties};
 
 /// The chain parameters of a scenario: hoisting for tripping; for drilling, the
 /// n-element generalisation of 2.3 (the chain of 2.2, its top following the top drive down at
@@ -36,6 +37,9 @@ pub fn chain_params(s: &Scenario) -> TrippingParams {
             },
             push_down_force,
         ),
+        // Force control has its own model (`force_control`); its chain is the string held at
+        // the top, the string's own modes.
+        Operation::ForceControl { .. } => (TopMotion::Lower { velocity: 0.0 }, 0.0),
     };
     TrippingParams {
         chain: ChainParams::of(s),
@@ -56,7 +60,32 @@ pub fn run(s: &Scenario, duration: f64) -> Result<RunOutput, IntegrationError> {
             pinion_force: None, ..
         } if s.drillstring.elements > 1 => run_chain(s, duration),
         Operation::Drilling { .. } => run_drilling(s, duration),
+        Operation::ForceControl { pinion_force, .. } => {
+            run_force_control(s, pinion_force, duration)
+        }
     }
+}
+
+/// The quasi-static mesh force of a force-controlled run ([`ForceControl`]).
+fn run_force_control(
+    s: &Scenario,
+    command: ForceProfile,
+    duration: f64,
+) -> Result<RunOutput, IntegrationError> {
+    let model = ForceControl {
+        command,
+        time_constant: s.rig.motor_time_constant,
+        engaged: s.rig.engaged_motors,
+    };
+    let record = model.simulate(duration, s.simulation.output_rate)?;
+    let parameters = vec![
+        ("engaged_motors", f64::from(model.engaged)),
+        ("motor_time_constant", model.time_constant),
+        ("reversals", reversals(&command, duration, 100_000) as f64),
+        ("duration", duration),
+    ];
+    let metrics = metrics::force_control(&record);
+    Ok(RunOutput::new(s, "analytical", parameters, metrics, record))
 }
 
 /// Runs the n-element chain (tripping, or drilling for n > 1): the chain's lumped values, then

@@ -1,4 +1,5 @@
-//! `rackdrill run [SCENARIO] [--model analytical] [--duration S] [--csv FILE] [--json]`.
+//! `rackdrill run [SCENARIO] [--model analytical|prototype|both] [--fidelity F] [--coupling C]
+//! [--duration S] [--csv FILE] [--json] [--rerun MODE]`.
 
 use std::path::PathBuf;
 
@@ -9,17 +10,47 @@ use crate::analytical;
 use crate::error::Error;
 use crate::output::RunOutput;
 use crate::prototype;
-use crate::scenario::Scenario;
+use crate::prototype::Fidelity;
+use crate::scenario::{GearCoupling, Scenario};
 
 /// Which model runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ModelChoice {
     /// The analytical model (the seed's, n = 1, unless the scenario asks for more elements).
     Analytical,
-    /// The rapier virtual prototype (rigid derrick, ideal drive, the scenario's n elements).
+    /// The rapier virtual prototype (at `--fidelity`, the scenario's n elements).
     Prototype,
     /// Both, with the relative difference of every metric.
     Both,
+}
+
+/// How much of the rig the prototype models (`docs/prototype.md`, "Fidelity").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FidelityChoice {
+    /// Rigid derrick, ideal drive where the operation allows it, the scenario's coupling.
+    Ideal,
+    /// The analytical model's physics: as `ideal` with the rigid coupling.
+    Verification,
+    /// Derrick spring, motors, tooth contact where the scenario has a gear.
+    Full,
+}
+
+impl FidelityChoice {
+    /// The prototype fidelity, with `coupling` replacing the choice's.
+    pub fn fidelity(self, coupling: Option<GearCoupling>) -> Fidelity {
+        let base = match self {
+            FidelityChoice::Ideal => Fidelity {
+                coupling: None,
+                ..Fidelity::VERIFICATION
+            },
+            FidelityChoice::Verification => Fidelity::VERIFICATION,
+            FidelityChoice::Full => Fidelity::FULL,
+        };
+        Fidelity {
+            coupling: coupling.or(base.coupling),
+            ..base
+        }
+    }
 }
 
 /// Arguments of `run`.
@@ -39,6 +70,12 @@ pub struct RunArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+    /// Prototype fidelity.
+    #[arg(long, value_enum, default_value_t = FidelityChoice::Ideal)]
+    fidelity: FidelityChoice,
+    /// Pinion-rack coupling replacing the scenario's `gear.coupling` (needs a `[gear]` table).
+    #[arg(long, value_enum)]
+    coupling: Option<GearCoupling>,
     /// Stream the run to Rerun: spawn, connect[=URL] or save=FILE.rrd.
     #[arg(long)]
     rerun: Option<crate::viz::RerunMode>,
@@ -63,13 +100,14 @@ pub fn run(args: &RunArgs) -> CmdResult {
         }
         None => scenario.simulation.duration,
     };
-    let proto = || {
-        prototype::run(
-            &scenario,
-            duration,
-            prototype::scenario_run::Fidelity::VERIFICATION,
-        )
-    };
+    if args.coupling.is_some() && scenario.gear.is_none() {
+        return Err(Error::Usage(format!(
+            "--coupling needs a [gear] table in {}",
+            path.display()
+        )));
+    }
+    let fidelity = args.fidelity.fidelity(args.coupling);
+    let proto = || prototype::run(&scenario, duration, fidelity);
     let out = match args.model {
         ModelChoice::Analytical => analytical::run::run(&scenario, duration)?,
         ModelChoice::Prototype => proto()?,

@@ -31,7 +31,7 @@ pub fn run(args: &UrdfArgs) -> CmdResult {
         flexible_derrick: args.flexible_derrick,
         ..Fidelity::VERIFICATION
     };
-    let p = params(&scenario, fidelity);
+    let p = params(&scenario, fidelity)?;
     let text = rig_urdf(&p.rig, &p.string)?;
     // A closed pipe (`rackdrill urdf | head`) is not an error.
     match writeln!(std::io::stdout().lock(), "{text}") {

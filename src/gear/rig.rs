@@ -4,12 +4,13 @@
 //! rig is the mesh's.
 //!
 //! World frame = mesh frame (`geometry.rs`): rack along `X`, pinions at `Y = r`, axes along `Z`.
-//! Pinion k sits at `X = k * spacing` (a whole number of pitches, so all pinions mesh in phase).
+//! Pinion k sits at `X = k * spacing` from the first; at a fractional number of pitches it starts
+//! turned by `(X mod p) / r`, so that every pinion starts centred in a rack tooth space.
 //! Each substep: the mesh forces are evaluated from the current poses and velocities and applied
 //! to the pinions (the rack is fixed, its reactions are reported, not applied), with the motor
 //! torques and the external carriage force; then rapier takes one step.
 
-use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
 use super::GearError;
@@ -37,15 +38,26 @@ pub struct RigSpec {
     /// Number of pinions.
     pub pinions: usize,
     /// Pinion spacing along the rack, in pitches.
-    pub spacing_pitches: u32,
+    pub spacing_pitches: f64,
     /// Pinion mass (kg).
     pub pinion_mass: f64,
     /// Pinion moment of inertia about its axis (kg m^2).
     pub pinion_inertia: f64,
     /// Carriage.
     pub carriage: Carriage,
+    /// Carriage travel along the rack at the start, a whole number of pitches (m): where on
+    /// the rack (centred at 0) the first pinion starts.
+    pub start_travel: f64,
     /// Substep (s).
     pub substep: f64,
+}
+
+impl RigSpec {
+    /// Length of the toothed rack (m): its whole teeth ([`super::GearGeometry::rack_teeth`]).
+    pub fn rack_teeth_span(&self) -> f64 {
+        let t = self.mesh.geometry.rack_teeth();
+        (t.end() - t.start() + 1) as f64 * self.mesh.geometry.pitch()
+    }
 }
 
 /// The rig in a rapier world.
@@ -67,10 +79,18 @@ pub struct TestRig {
     pub time: f64,
 }
 
+/// `x` wrapped to `(-p/2, p/2]`: the offset from the nearest whole pitch (m).
+pub fn phase(x: f64, p: f64) -> f64 {
+    x - p * (x / p).round()
+}
+
+/// The state the gear laws read. Every rig body has its centre of mass at its origin, so the
+/// centre of mass is taken from the pose: rapier refreshes `RigidBody::center_of_mass` only
+/// inside a step, so before the first step it still reads the origin of the world.
 fn state(rb: &RigidBody) -> BodyState {
     BodyState {
         pose: *rb.position(),
-        center_of_mass: rb.center_of_mass(),
+        center_of_mass: rb.translation(),
         linvel: rb.linvel(),
         angvel: rb.angvel(),
     }
@@ -80,6 +100,25 @@ impl TestRig {
     /// Builds the rig; pinion k's angle and the carriage start at zero (the reference
     /// alignment: a pinion tooth centred in a rack tooth space, flanks `b/2` apart).
     pub fn new(spec: RigSpec) -> Result<Self, GearError> {
+        let angles = vec![0.0; spec.pinions];
+        Self::with_angles(spec, &angles)
+    }
+
+    /// Builds the rig with pinion k turned by `angles[k]` about `-Z` (rad) from its centred
+    /// alignment, the carriage at `start_travel`: a preloaded start. The angle is built into the revolute joint's body frame
+    /// (`local_frame2` rotated by `+angle` about `Z`, so the body's rotation at joint coordinate
+    /// 0 is `R_z(-angle)`).
+    pub fn with_angles(spec: RigSpec, angles: &[f64]) -> Result<Self, GearError> {
+        if angles.len() != spec.pinions {
+            return Err(GearError::Geometry {
+                field: "pinions",
+                reason: format!(
+                    "{} initial angles for {} pinions",
+                    angles.len(),
+                    spec.pinions
+                ),
+            });
+        }
         let g = spec.mesh.geometry;
         let r = g.pitch_radius();
         let mut world = PhysicsWorld::new();
@@ -94,7 +133,7 @@ impl TestRig {
             Carriage::Free { mass } => {
                 let h = world.insert_body(
                     RigidBodyBuilder::dynamic()
-                        .translation(Vector::new(0.0, r, 0.0))
+                        .translation(Vector::new(spec.start_travel, r, 0.0))
                         .additional_mass_properties(MassProperties::new(
                             Vector::ZERO,
                             mass,
@@ -102,7 +141,7 @@ impl TestRig {
                         )),
                 );
                 let joint = PrismaticJointBuilder::new(Vector::X)
-                    .local_anchor1(Vector::new(0.0, r, 0.0))
+                    .local_anchor1(Vector::new(spec.start_travel, r, 0.0))
                     .local_anchor2(Vector::ZERO);
                 world
                     .insert_multibody_joint(rack, h, joint)
@@ -116,11 +155,13 @@ impl TestRig {
         let parent = carriage.unwrap_or(rack);
         let mut pinions = Vec::with_capacity(spec.pinions);
         for k in 0..spec.pinions {
-            let x = k as f64 * f64::from(spec.spacing_pitches) * g.pitch();
+            let x = k as f64 * spec.spacing_pitches * g.pitch();
+            let angle = angles[k] + phase(x, g.pitch()) / r;
             let i = spec.pinion_inertia;
             let h = world.insert_body(
                 RigidBodyBuilder::dynamic()
-                    .translation(Vector::new(x, r, 0.0))
+                    .translation(Vector::new(spec.start_travel + x, r, 0.0))
+                    .rotation(Vector::new(0.0, 0.0, -angle))
                     .additional_mass_properties(MassProperties::new(
                         Vector::ZERO,
                         spec.pinion_mass,
@@ -130,11 +171,15 @@ impl TestRig {
             let anchor = if carriage.is_some() {
                 Vector::new(x, 0.0, 0.0)
             } else {
-                Vector::new(x, r, 0.0)
+                Vector::new(spec.start_travel + x, r, 0.0)
             };
-            let joint = RevoluteJointBuilder::new(Vector::Z)
+            let mut joint: GenericJoint = RevoluteJointBuilder::new(Vector::Z)
                 .local_anchor1(anchor)
-                .local_anchor2(Vector::ZERO);
+                .local_anchor2(Vector::ZERO)
+                .build()
+                .into();
+            joint.local_frame2.rotation =
+                Rotation::from_rotation_z(angle) * joint.local_frame2.rotation;
             world
                 .insert_multibody_joint(parent, h, joint)
                 .ok_or(GearError::Geometry {
@@ -175,8 +220,12 @@ impl TestRig {
             let rb = &mut self.world.bodies[h];
             rb.reset_forces(false);
             rb.reset_torques(false);
+            // `add_force_at_point` would take its lever arm from the stale centre of mass before
+            // the first step (see `state`); the torque about the pinion axis is formed here.
+            let c = rb.translation();
             for t in &self.loads[k].teeth {
-                rb.add_force_at_point(t.force, t.point, true);
+                rb.add_force(t.force, true);
+                rb.add_torque((t.point - c).cross(t.force), true);
             }
             rb.add_torque(Vector::new(0.0, 0.0, -self.torques[k]), true);
         }
@@ -197,16 +246,37 @@ impl TestRig {
         Ok(())
     }
 
-    /// Carriage travel along X (m); 0 when held.
+    /// Carriage travel along X from its start (m); 0 when held.
     pub fn carriage_travel(&self) -> f64 {
-        self.carriage
-            .map_or(0.0, |c| self.world.bodies[c].translation().x)
+        self.carriage.map_or(0.0, |c| {
+            self.world.bodies[c].translation().x - self.spec.start_travel
+        })
+    }
+
+    /// The rack's extent `[lo, hi]` along X minus the pinion row's, for the first pinion's
+    /// centre, each end short by one pitch plus a tip radius (m): where all pinions mesh fully.
+    pub fn meshing_range(&self) -> [f64; 2] {
+        let g = &self.spec.mesh.geometry;
+        let span = (self.spec.pinions.max(1) - 1) as f64 * self.spec.spacing_pitches * g.pitch();
+        let margin = g.pitch() + g.tip_radius();
+        let half = 0.5 * self.spec.rack_teeth_span();
+        [-half + margin, half - margin - span]
+    }
+
+    /// The first pinion's centre along X (m).
+    pub fn first_pinion_x(&self) -> f64 {
+        self.spec.start_travel + self.carriage_travel()
     }
 
     /// Carriage velocity along X (m/s).
     pub fn carriage_velocity(&self) -> f64 {
         self.carriage
             .map_or(0.0, |c| self.world.bodies[c].linvel().x)
+    }
+
+    /// Pinion k's angular velocity about -Z (rad/s).
+    pub fn pinion_rate(&self, k: usize) -> f64 {
+        -self.world.bodies[self.pinions[k]].angvel().z
     }
 
     /// Pinion k's angle about -Z (rad), in (-pi, pi].

@@ -173,6 +173,9 @@ pub enum PrototypeError {
     /// urdf-rs could not write the generated robot.
     #[error("cannot write the URDF: {0}")]
     UrdfWrite(String),
+    /// The gear subsystem (`crate::gear`) rejected its input or went unstable.
+    #[error(transparent)]
+    Gear(#[from] crate::gear::GearError),
     /// The state left its valid range (non-finite or beyond a joint limit).
     #[error("simulation stopped at t = {time} s: {reason}")]
     Unstable {

@@ -10,6 +10,7 @@
 //! - [`urdf_loader`]: URDF text -> validated kinematic tree -> rapier bodies and joints.
 
 pub mod error;
+pub mod gear_drive;
 pub mod lumped_chain;
 pub mod model;
 pub mod scenario_run;

@@ -15,6 +15,7 @@ use std::path::Path;
 use rapier3d_f64::prelude::*;
 
 use super::error::PrototypeError;
+use super::gear_drive::{GearDrive, GearParams};
 use super::step::StepState;
 use super::urdf_gen::{DerrickParams, RigParams, StringParams, TopJoint, names, rig_urdf};
 use super::urdf_loader::{JointRealisation, MimicMode, RapierModel, build_rapier, parse_str};
@@ -80,12 +81,12 @@ pub enum Operation {
         /// `F_pinion(t)` replacing the step `F_wob`, if given.
         pinion_force: Option<crate::scenario::ForceProfile>,
     },
-    /// Force control: the motors push down to a commanded net pinion force
+    /// Force control: the motors command a net pinion force `F_cmd(t)` on the carriage
     /// (negative = downward), reached along the motors' lag; the rock resists the bit's
     /// downward motion with `F = -K_rock v_bit` (000 "Discussion").
     PushDown {
-        /// Commanded net pinion force on the carriage (N, up positive).
-        pinion_force: f64,
+        /// Commanded net pinion force on the carriage `F_cmd(t)` (N, up positive).
+        pinion_force: crate::scenario::ForceProfile,
         /// Specific rock resistance K_rock (N s/m).
         rock_resistance: f64,
     },
@@ -133,6 +134,9 @@ pub struct PrototypeParams {
     pub substep: Option<f64>,
     /// Initial state of the string.
     pub start: Start,
+    /// Compliant pinion-rack coupling (`mesh_spring` or `tooth_contact`); `None`: rigid (the
+    /// URDF mimic). Needs the motor drive.
+    pub gear: Option<GearParams>,
 }
 
 /// Initial state of the string (the rig starts at its zero configuration, at rest).
@@ -199,6 +203,9 @@ pub struct Prototype {
     pub(crate) start_z: Vec<f64>,
     /// Substep (s).
     pub substep: f64,
+    /// The gear subsystem of a compliant coupling, built at the first substep (it starts
+    /// preloaded by the forces of that instant).
+    pub(crate) gear: Option<GearDrive>,
 }
 
 /// Substep from the highest natural frequency of the lumped chain. Its highest mode (neighbours
@@ -271,10 +278,11 @@ impl PrototypeParams {
                 pinion_force,
                 rock_resistance,
             } => {
-                if !pinion_force.is_finite() {
+                let f0 = pinion_force.at(0.0);
+                if !f0.is_finite() {
                     return Err(PrototypeError::Parameter {
                         name: "operation.pinion_force",
-                        value: pinion_force,
+                        value: f0,
                         reason: "must be finite",
                     });
                 }
@@ -282,7 +290,7 @@ impl PrototypeParams {
                 if self.drive == Drive::Prescribed {
                     return Err(PrototypeError::Parameter {
                         name: "operation.pinion_force",
-                        value: pinion_force,
+                        value: f0,
                         reason: "force control needs motors (drive = motors)",
                     });
                 }
@@ -306,15 +314,19 @@ impl PrototypeParams {
                         });
                     }
                 }
-                if self.drive != Drive::Prescribed {
-                    return Err(PrototypeError::Parameter {
-                        name: "operation.top_drive_velocity",
-                        value: top_drive_velocity,
-                        reason: "the drilling-start model prescribes the top drive (drive = prescribed)",
-                    });
-                }
             }
             Operation::Hold => {}
+        }
+        if let Some(g) = &self.gear {
+            if !matches!(self.drive, Drive::Motors(_)) {
+                return Err(PrototypeError::Parameter {
+                    name: "gear.coupling",
+                    value: f64::NAN,
+                    reason: "a compliant pinion-rack coupling needs the motor drive (the ideal drive moves the carriage itself)",
+                });
+            }
+            positive("gear.pinion_mass", g.pinion_mass)?;
+            positive("gear.pinion_inertia", g.pinion_inertia)?;
         }
         if let Some(h) = self.substep {
             positive("substep", h)?;
@@ -524,7 +536,8 @@ impl Prototype {
         // (`max_ccd_substeps = 0`, rapier's global switch) saves its per-body sweep tests,
         // about a quarter of the step (measured with perf at n = 300).
         rapier.world.integration_parameters.max_ccd_substeps = 0;
-        if params.drive == Drive::Prescribed {
+        if params.drive == Drive::Prescribed || params.gear.is_some() {
+            // The ideal drive moves the carriage; so does the gear subsystem (`step.rs`).
             rapier.world.bodies[bodies[carriage].handle]
                 .set_body_type(RigidBodyType::KinematicVelocityBased, true);
         }
@@ -549,6 +562,7 @@ impl Prototype {
             substep,
             state,
             start_z,
+            gear: None,
         })
     }
 
@@ -604,6 +618,7 @@ impl PrototypeParams {
             gravity: 9.81,
             substep: None,
             start: Start::StaticEquilibrium,
+            gear: None,
         }
     }
 }

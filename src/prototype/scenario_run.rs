@@ -13,12 +13,14 @@
 //! on the bit, resisted by `K_rock` times the bit's rate of penetration.
 
 use super::error::PrototypeError;
+use super::gear_drive::GearParams;
 use super::model::{Drive, MotorParams, MudParams, Operation, Prototype, PrototypeParams, Start};
 use super::urdf_gen::{DerrickParams, RigParams, StringParams, TopJoint};
 use crate::analytical::derrick::DerrickParams as DerrickSdof;
+use crate::gear::GearMesh;
 use crate::metrics;
 use crate::output::RunOutput;
-use crate::scenario::{self, Scenario, StringProperties, TopConnection};
+use crate::scenario::{self, GearCoupling, Scenario, StringProperties, TopConnection};
 
 /// Velocity-loop gain of the motor controller K_v (1/s): the scenario has no field for it; a
 /// quarter of the corner frequency of a 50 ms motor lag keeps the loop well damped.
@@ -31,6 +33,9 @@ pub struct Fidelity {
     pub flexible_derrick: bool,
     /// Hydraulic motors with lag and limit (velocity control) instead of the ideal drive.
     pub motors: bool,
+    /// Pinion-rack coupling replacing the scenario's `gear.coupling` (`None`: the scenario's);
+    /// without a `[gear]` table the coupling is rigid. A compliant coupling implies the motors.
+    pub coupling: Option<GearCoupling>,
 }
 
 impl Fidelity {
@@ -38,18 +43,44 @@ impl Fidelity {
     pub const VERIFICATION: Self = Self {
         flexible_derrick: false,
         motors: false,
+        coupling: Some(GearCoupling::Rigid),
     };
 
-    /// Everything the prototype has: the 2.1 derrick spring and the hydraulic motors with their
-    /// lag, limit and velocity loop (validation of the seed's simplifications).
+    /// Everything the prototype has: the 2.1 derrick spring, the hydraulic motors with their
+    /// lag, limit and velocity loop, and tooth contact where the scenario has a gear
+    /// (validation of the seed's simplifications).
     pub const FULL: Self = Self {
         flexible_derrick: true,
         motors: true,
+        coupling: Some(GearCoupling::ToothContact),
+    };
+
+    /// The scenario's own choices with the motors, the derrick spring and its coupling.
+    pub const SCENARIO: Self = Self {
+        flexible_derrick: true,
+        motors: true,
+        coupling: None,
     };
 }
 
+/// The gear of a scenario at the fidelity's coupling: `None` for rigid or no `[gear]`.
+pub fn gear_params(s: &Scenario, fidelity: Fidelity) -> Result<Option<GearParams>, PrototypeError> {
+    let Some(spec) = &s.gear else {
+        return Ok(None);
+    };
+    let mut spec = spec.clone();
+    if let Some(c) = fidelity.coupling {
+        spec.coupling = c;
+    }
+    if spec.coupling == GearCoupling::Rigid {
+        return Ok(None);
+    }
+    let mesh = GearMesh::new(spec.geometry(), spec.coupling())?;
+    Ok(Some(GearParams::steel_disc(mesh)))
+}
+
 /// The prototype parameters of a scenario.
-pub fn params(s: &Scenario, fidelity: Fidelity) -> PrototypeParams {
+pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, PrototypeError> {
     let d = &s.drillstring;
     let props = StringProperties::of(s);
     let derrick = fidelity.flexible_derrick.then(|| {
@@ -79,8 +110,20 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> PrototypeParams {
             rock_resistance: *rock_resistance,
             pinion_force: *pinion_force,
         },
+        scenario::Operation::ForceControl {
+            pinion_force,
+            rock_resistance,
+        } => Operation::PushDown {
+            pinion_force: *pinion_force,
+            rock_resistance: *rock_resistance,
+        },
     };
-    let drive = if fidelity.motors && matches!(operation, Operation::Tripping { .. }) {
+    let gear = gear_params(s, fidelity)?;
+    // Motors: when asked for tripping, always for force control and a compliant coupling.
+    let motors = (fidelity.motors && matches!(operation, Operation::Tripping { .. }))
+        || matches!(operation, Operation::PushDown { .. })
+        || gear.is_some();
+    let drive = if motors {
         Drive::Motors(MotorParams {
             torque_max: s.rig.motor_torque_max,
             time_constant: s.rig.motor_time_constant,
@@ -110,7 +153,7 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> PrototypeParams {
         },
     };
     let substep = super::model::substep_for(&string, 0.0);
-    PrototypeParams {
+    Ok(PrototypeParams {
         rig: RigParams {
             top_drive_mass: s.rig.top_drive_mass,
             pinions: s.rig.pinions,
@@ -132,19 +175,20 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> PrototypeParams {
         gravity: s.simulation.gravity,
         substep: Some(s.simulation.time_step.map_or(substep, |h| h.min(substep))),
         start: Start::StaticEquilibrium,
-    }
+        gear,
+    })
 }
 
 /// Builds the prototype of a scenario with the analytical model's physics
 /// ([`Fidelity::VERIFICATION`]).
 pub fn build(s: &Scenario) -> Result<Prototype, PrototypeError> {
-    Prototype::new(params(s, Fidelity::VERIFICATION))
+    Prototype::new(params(s, Fidelity::VERIFICATION)?)
 }
 
 /// Runs the scenario on the prototype for `duration` seconds: parameters, the analytical
 /// model's metrics, the record.
 pub fn run(s: &Scenario, duration: f64, fidelity: Fidelity) -> Result<RunOutput, PrototypeError> {
-    let mut p = Prototype::new(params(s, fidelity))?;
+    let mut p = Prototype::new(params(s, fidelity)?)?;
     let record = p.run(duration, s.simulation.output_rate)?;
     let sp = StringProperties::of(s);
     let mut parameters = vec![
@@ -164,7 +208,7 @@ pub fn run(s: &Scenario, duration: f64, fidelity: Fidelity) -> Result<RunOutput,
         ("bodies", p.body_count() as f64),
         ("motor_saturated_time", p.saturated_time()),
     ];
-    let metrics = match p.params.operation {
+    let mut metrics = match p.params.operation {
         Operation::Tripping {
             hoisting_speed,
             ramp_time,
@@ -173,8 +217,41 @@ pub fn run(s: &Scenario, duration: f64, fidelity: Fidelity) -> Result<RunOutput,
             parameters.push(("t_ramp", ramp_time));
             metrics::tripping(&record, hoisting_speed, ramp_time)
         }
+        Operation::PushDown { pinion_force, .. } => {
+            parameters.push((
+                "reversals",
+                crate::analytical::force_control::reversals(&pinion_force, duration, 100_000)
+                    as f64,
+            ));
+            metrics::force_control(&record)
+        }
         _ => metrics::drilling(&record),
     };
+    if let Some(spec) = &s.gear {
+        parameters.extend([
+            ("module", spec.module),
+            ("pinion_teeth", f64::from(spec.pinion_teeth)),
+            ("pressure_angle_deg", spec.pressure_angle_deg),
+            ("addendum_coeff", spec.addendum_coeff),
+        ]);
+    }
+    if let (Some(g), Some(drive)) = (&p.params.gear, &p.gear) {
+        parameters.extend([
+            ("mesh_subcycles", drive.subcycles() as f64),
+            ("pinion_mass", g.pinion_mass),
+            ("pinion_inertia", g.pinion_inertia),
+        ]);
+        let engaged = match p.params.drive {
+            Drive::Motors(m) => m.engaged,
+            Drive::Prescribed => p.params.rig.pinions,
+        };
+        metrics.extend(crate::gear::loads::record_metrics(
+            &record,
+            &g.mesh.geometry,
+            p.params.rig.pinions,
+            engaged,
+        ));
+    }
     Ok(RunOutput::new(s, "prototype", parameters, metrics, record))
 }
 
@@ -196,18 +273,29 @@ pub fn comparison_json(analytical: &RunOutput, prototype: &RunOutput) -> serde_j
         .iter()
         .map(|(k, v)| ((*k).to_owned(), json!(v)))
         .collect();
-    let metrics: Map<String, Value> = analytical
+    // Every metric of either model: the prototype's own (gear loads) with `analytical: null`.
+    let mut names: Vec<(&str, &str)> = analytical
         .metrics
         .iter()
-        .map(|(name, a)| {
+        .map(|(n, m)| (*n, m.unit))
+        .collect();
+    for (n, m) in &prototype.metrics {
+        if analytical.metric(n).is_none() {
+            names.push((n, m.unit));
+        }
+    }
+    let metrics: Map<String, Value> = names
+        .into_iter()
+        .map(|(name, unit)| {
+            let a = analytical.metric(name).and_then(|m| m.value);
             let p = prototype.metric(name).and_then(|m| m.value);
             (
-                (*name).to_owned(),
+                name.to_owned(),
                 json!({
-                    "analytical": a.value,
+                    "analytical": a,
                     "prototype": p,
-                    "rel_diff": rel_diff(a.value, p),
-                    "unit": a.unit,
+                    "rel_diff": rel_diff(a, p),
+                    "unit": unit,
                 }),
             )
         })

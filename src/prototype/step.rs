@@ -20,6 +20,7 @@
 use rapier3d_f64::glamx::DVec3;
 
 use super::error::PrototypeError;
+use super::gear_drive::GearDrive;
 use super::model::{Drive, Operation, Prototype, Start};
 use crate::record::Record;
 
@@ -101,7 +102,7 @@ fn reference_position(op: &Operation, t: f64) -> f64 {
 /// `crate::analytical::run::DRILLING_CHANNELS`: `bit_displacement` is the bit's displacement
 /// relative to the top drive measured from the unstretched string, `bit_position` its absolute
 /// downward displacement from the unstretched zero configuration, `rop` its downward velocity).
-pub const CHANNELS: [(&str, &str); 17] = [
+pub const CHANNELS: [(&str, &str); 18] = [
     ("top_drive_position", "m"),
     ("top_drive_velocity", "m/s"),
     ("top_drive_accel", "m/s^2"),
@@ -119,6 +120,19 @@ pub const CHANNELS: [(&str, &str); 17] = [
     ("motor_saturated", "1"),
     ("derrick_deflection", "m"),
     ("pipe_top_tension", "N"),
+    ("mesh_force_per_pinion", "N"),
+];
+
+/// Per-pinion channels of a compliant coupling, `{name}_{k}` for pinion k = 1..N: the mean
+/// mesh force along the rack over the substep (up positive), and from the last mesh subcycle
+/// the tooth pairs in contact, the largest tooth normal force, the largest Lewis root stress
+/// and the transmission error.
+pub const GEAR_CHANNELS: [(&str, &str); 5] = [
+    ("mesh_force", "N"),
+    ("tooth_pairs", "1"),
+    ("max_tooth_force", "N"),
+    ("root_stress", "Pa"),
+    ("transmission_error", "m"),
 ];
 
 impl Prototype {
@@ -203,7 +217,7 @@ impl Prototype {
             }
             Drive::Motors(m) => {
                 let command = match self.params.operation {
-                    Operation::PushDown { pinion_force, .. } => pinion_force,
+                    Operation::PushDown { pinion_force, .. } => pinion_force.at(t),
                     op => {
                         let (v_ref, a_ref) = op.reference(t);
                         m_c * (a_ref + m.velocity_gain * (v_ref - st.v[c])) - st.f[c]
@@ -222,8 +236,38 @@ impl Prototype {
                     st.motor_torque = t_cmd;
                 }
                 st.motor_torque += (1.0 - (-h / m.time_constant).exp()) * (t_cmd - st.motor_torque);
-                st.pinion_force = ne * st.motor_torque / r;
-                st.f[c] += st.pinion_force;
+                match &self.params.gear {
+                    None => {
+                        st.pinion_force = ne * st.motor_torque / r;
+                        st.f[c] += st.pinion_force;
+                    }
+                    Some(gp) => {
+                        // The gear subsystem moves the carriage (`gear_drive.rs`): it takes the
+                        // other forces on the carriage and the rack frame's inertial force.
+                        if self.gear.is_none() {
+                            let preload = (self.params.start == Start::StaticEquilibrium)
+                                .then(|| (-st.f[c] / ne, m.engaged));
+                            let direction = match self.params.operation {
+                                Operation::Tripping { .. } => 1.0,
+                                Operation::Drilling { .. } | Operation::PushDown { .. } => -1.0,
+                                Operation::Hold => 0.0,
+                            };
+                            self.gear = Some(GearDrive::new(
+                                gp,
+                                self.params.rig.pinions,
+                                m_c,
+                                h,
+                                preload,
+                                direction,
+                            )?);
+                        }
+                        let gear = self.gear.as_mut().expect("built above");
+                        let mut torques = vec![0.0; self.params.rig.pinions as usize];
+                        torques[..m.engaged as usize].fill(st.motor_torque);
+                        gear.advance(st.f[c] - m_c * st.a[self.rack], &torques)?;
+                        st.pinion_force = gear.mean_force.iter().sum();
+                    }
+                }
                 st.f[self.rack] -= st.pinion_force;
             }
         }
@@ -236,6 +280,16 @@ impl Prototype {
         }
         self.rapier.world.step();
         st.time += h;
+        if let Some(gear) = &self.gear {
+            // The carriage where the gear subsystem put it, on the moving rack.
+            let (travel, rate) = gear.carriage();
+            let rack = &self.rapier.world.bodies[self.bodies[self.rack].handle];
+            let (z_rack, v_rack) = (rack.translation().z, rack.linvel().z);
+            let z = self.start_z[c] + (z_rack - self.start_z[self.rack]) + travel;
+            let rb = &mut self.rapier.world.bodies[self.bodies[c].handle];
+            rb.set_translation(DVec3::new(rb.translation().x, rb.translation().y, z), false);
+            rb.set_linvel(DVec3::new(0.0, 0.0, v_rack + rate), false);
+        }
         let bodies = &self.rapier.world.bodies;
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &bodies[b.handle];
@@ -301,36 +355,80 @@ impl Prototype {
         e
     }
 
-    fn sample(&self, record: &mut Record) {
+    /// The record's channels: [`CHANNELS`], then [`GEAR_CHANNELS`] per pinion with a compliant
+    /// coupling.
+    fn channels(&self) -> Vec<(String, &'static str)> {
+        let mut spec: Vec<(String, &'static str)> =
+            CHANNELS.iter().map(|&(n, u)| (n.to_owned(), u)).collect();
+        if self.params.gear.is_some() {
+            for k in 1..=self.params.rig.pinions {
+                spec.extend(GEAR_CHANNELS.iter().map(|&(n, u)| (format!("{n}_{k}"), u)));
+            }
+        }
+        spec
+    }
+
+    /// Engaged motors (all pinions for the ideal drive).
+    fn engaged(&self) -> u32 {
+        match self.params.drive {
+            Drive::Motors(m) => m.engaged,
+            Drive::Prescribed => self.params.rig.pinions,
+        }
+    }
+
+    fn sample(&self, record: &mut Record, row: &mut Vec<f64>) {
         let st = &self.state;
         let (c, b) = (self.carriage, self.bha);
         let dz = |i: usize| st.z[i] - self.start_z[i];
         let unstretched = |i: usize| st.z[i] - self.bodies[i].z0;
-        record.push(
-            st.time,
-            &[
-                dz(c),
-                st.v[c],
-                st.a[c],
-                dz(b),
-                st.v[b],
-                st.a[b],
-                st.hook_load,
-                unstretched(c) - unstretched(b),
-                st.v[c] - st.v[b],
-                st.a[c] - st.a[b],
-                -st.v[b],
-                -unstretched(b),
-                st.pinion_force,
-                st.motor_torque,
-                f64::from(u8::from(st.saturated)),
-                unstretched(self.rack),
-                self.springs.first().map_or(0.0, |s| {
-                    s.stiffness * ((st.z[s.parent] - st.z[s.child]) - s.rest)
-                        + s.damping * (st.v[s.parent] - st.v[s.child])
+        row.clear();
+        row.extend([
+            dz(c),
+            st.v[c],
+            st.a[c],
+            dz(b),
+            st.v[b],
+            st.a[b],
+            st.hook_load,
+            unstretched(c) - unstretched(b),
+            st.v[c] - st.v[b],
+            st.a[c] - st.a[b],
+            -st.v[b],
+            -unstretched(b),
+            st.pinion_force,
+            st.motor_torque,
+            f64::from(u8::from(st.saturated)),
+            unstretched(self.rack),
+            self.springs.first().map_or(0.0, |s| {
+                s.stiffness * ((st.z[s.parent] - st.z[s.child]) - s.rest)
+                    + s.damping * (st.v[s.parent] - st.v[s.child])
+            }),
+            self.gear
+                .as_ref()
+                .map_or(st.pinion_force / f64::from(self.engaged()), |g| {
+                    let driven = &g.mean_force[..self.engaged() as usize];
+                    driven.iter().sum::<f64>() / driven.len() as f64
                 }),
-            ],
-        );
+        ]);
+        if self.params.gear.is_some() {
+            // Zeros at t = 0, before the gear subsystem's first substep.
+            for k in 0..self.params.rig.pinions as usize {
+                match &self.gear {
+                    Some(g) => {
+                        let l = &g.loads()[k];
+                        row.extend([
+                            g.mean_force[k],
+                            l.pairs() as f64,
+                            l.max_tooth_force,
+                            l.max_root_stress,
+                            l.transmission_error,
+                        ]);
+                    }
+                    None => row.extend([0.0; GEAR_CHANNELS.len()]),
+                }
+            }
+        }
+        record.push(st.time, row);
     }
 
     /// Runs for `duration` seconds, sampling every `1/output_rate` seconds (rounded to whole
@@ -346,18 +444,21 @@ impl Prototype {
         }
         let every = ((1.0 / (output_rate * self.substep)).round() as usize).max(1);
         let steps = (duration / self.substep).round() as usize;
-        let mut record = Record::new(&CHANNELS);
+        let spec = self.channels();
+        let spec: Vec<(&str, &str)> = spec.iter().map(|(n, u)| (n.as_str(), *u)).collect();
+        let mut record = Record::new(&spec);
+        let mut row = Vec::with_capacity(spec.len());
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &self.rapier.world.bodies[b.handle];
             self.state.z[i] = rb.translation().z;
             self.state.v[i] = rb.linvel().z;
         }
         self.start_z = self.state.z.clone();
-        self.sample(&mut record);
+        self.sample(&mut record, &mut row);
         for k in 1..=steps {
             self.step()?;
             if k % every == 0 {
-                self.sample(&mut record);
+                self.sample(&mut record, &mut row);
             }
         }
         Ok(record)

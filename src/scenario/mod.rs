@@ -91,8 +91,9 @@ pub struct GearSpec {
 }
 
 /// Pinion-rack coupling level.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum GearCoupling {
     /// Kinematic `s = r theta` (joint coupling).
     Rigid,
@@ -278,6 +279,16 @@ pub enum Operation {
         /// Time function F_pinion(t) of the forced bit model; absent: the 2.3 step model.
         #[serde(default)]
         pinion_force: Option<ForceProfile>,
+    },
+    /// Force control with the bit on bottom (issue 4, load reversals): the motors command the
+    /// net pinion force on the carriage `F_cmd(t)` (up positive: a pull; negative: a push-down),
+    /// reached through the motors' lag; the rock carries the rest of the string's weight and
+    /// resists the bit's downward motion with `K_rock ROP` (000 "Discussion").
+    ForceControl {
+        /// `F_cmd(t)`, the commanded net pinion force on the carriage (N, up positive).
+        pinion_force: ForceProfile,
+        /// Specific rock resistance K_rock (N s/m), > 0: the bottom that carries the string.
+        rock_resistance: f64,
     },
 }
 

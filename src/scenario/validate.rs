@@ -32,6 +32,26 @@ fn finite(key: &str, v: f64) -> Result<(), Failure> {
     }
 }
 
+/// A force time function: finite values, positive times and frequencies.
+fn profile(key: &str, f: &ForceProfile) -> Result<(), Failure> {
+    match *f {
+        ForceProfile::Constant { value } => finite(&format!("{key}.value"), value),
+        ForceProfile::Ramp { value, ramp_time } => {
+            finite(&format!("{key}.value"), value)?;
+            positive(&format!("{key}.ramp_time"), ramp_time)
+        }
+        ForceProfile::Harmonic {
+            mean,
+            amplitude,
+            frequency,
+        } => {
+            finite(&format!("{key}.mean"), mean)?;
+            finite(&format!("{key}.amplitude"), amplitude)?;
+            positive(&format!("{key}.frequency"), frequency)
+        }
+    }
+}
+
 /// Checks every value and the consistency between values.
 pub(super) fn validate(s: &Scenario) -> Result<(), Failure> {
     let r = &s.rig;
@@ -173,25 +193,16 @@ pub(super) fn validate(s: &Scenario) -> Result<(), Failure> {
             non_negative("operation.push_down_force", *push_down_force)?;
             non_negative("operation.top_drive_velocity", *top_drive_velocity)?;
             non_negative("operation.rock_resistance", *rock_resistance)?;
-            match pinion_force {
-                Some(ForceProfile::Constant { value }) => {
-                    finite("operation.pinion_force.value", *value)?
-                }
-                Some(ForceProfile::Ramp { value, ramp_time }) => {
-                    finite("operation.pinion_force.value", *value)?;
-                    positive("operation.pinion_force.ramp_time", *ramp_time)?;
-                }
-                Some(ForceProfile::Harmonic {
-                    mean,
-                    amplitude,
-                    frequency,
-                }) => {
-                    finite("operation.pinion_force.mean", *mean)?;
-                    finite("operation.pinion_force.amplitude", *amplitude)?;
-                    positive("operation.pinion_force.frequency", *frequency)?;
-                }
-                None => {}
+            if let Some(f) = pinion_force {
+                profile("operation.pinion_force", f)?;
             }
+        }
+        Operation::ForceControl {
+            pinion_force,
+            rock_resistance,
+        } => {
+            profile("operation.pinion_force", pinion_force)?;
+            positive("operation.rock_resistance", *rock_resistance)?;
         }
     }
 

@@ -13,7 +13,7 @@ use crate::prototype::{self, Fidelity};
 use crate::scenario::{MassModel, Operation, Scenario, StringProperties};
 
 /// Case names, in report order.
-pub const CASES: &[&str] = &["derrick", "tripping_out", "drilling_start"];
+pub const CASES: &[&str] = &["derrick", "tripping_out", "drilling_start", "load_reversal"];
 
 /// Verification tolerance (issue 5): the same physics in two codes agrees to 0.5 %.
 pub const VERIFICATION_TOLERANCE: f64 = 0.005;
@@ -33,6 +33,7 @@ pub fn run_case(name: &str) -> Result<(CaseReport, Vec<RunOutput>), Error> {
         "derrick" => (derrick()?, Vec::new()),
         "tripping_out" => tripping()?,
         "drilling_start" => drilling()?,
+        "load_reversal" => load_reversal()?,
         other => return Err(Error::Usage(format!("unknown validation case `{other}`"))),
     };
     Ok((
@@ -297,4 +298,61 @@ fn drilling() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
         ],
     ));
     Ok((rows, vec![seed, full]))
+}
+
+/// Load reversal (issue 4): the quasi-static mesh force of force control
+/// (`analytical::force_control`: the lagged command shared equally by the engaged pinions)
+/// against the prototype with the scenario's tooth contact, derrick spring and motors.
+fn load_reversal() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
+    let s = load("load_reversal.toml")?;
+    let duration = s.simulation.duration;
+    let a = analytical::run(&s, duration)?;
+    let p = prototype::run(&s, duration, Fidelity::SCENARIO)?;
+    // 1 %: a pinion's own inertia takes J theta''/r of its mesh force (under 1e-3 here, the
+    // carriage moves at most 0.2 m/s^2) and the lightly damped mesh mode rings at about 1e-3
+    // of the load (`prototype::gear_drive` tests).
+    let force_tol = Some(0.01);
+    let mut rows = compare(
+        &a,
+        &p,
+        &[
+            (
+                "mesh_force_pull_max",
+                force_tol,
+                "largest pull per engaged pinion: the holding force at t = 0, m_t g + the buoyed string, over N_e",
+            ),
+            (
+                "mesh_force_push_max",
+                force_tol,
+                "largest push-down per engaged pinion, through the backlash onto the coast flanks",
+            ),
+            (
+                "load_reversals",
+                Some(0.0),
+                "sign changes of the mean mesh force of the engaged pinions (outside 1 % of its peak): one per reversal",
+            ),
+        ],
+        Comparison::Validation,
+    );
+    rows.push(Row::new(
+        "flank_switches",
+        "1",
+        a.parameter("reversals"),
+        value(&p, "flank_switches"),
+        Some(0.0),
+        Comparison::Validation,
+        "loaded-flank changes of the busiest pinion against the reversals the command asks for",
+    ));
+    rows.push(Row::new(
+        "load_sharing_min",
+        "1",
+        Some(1.0),
+        value(&p, "load_sharing_min"),
+        Some(0.02),
+        Comparison::Validation,
+        "smallest share of an engaged pinion over the mean share: hydraulic motors in parallel give equal \
+         torques, so equal shares quasi-statically; the pinions mesh an eighth of a pitch out of phase, \
+         so only the dynamics (pinion inertia, mesh ringing) can unbalance them (2 %)",
+    ));
+    Ok((rows, vec![a, p]))
 }
