@@ -1,6 +1,7 @@
 //! Command-line interface (clap). Exit codes: 0 success, 1 run failure, 2 bad input.
 
 pub mod bha;
+pub mod compare_wells;
 mod run;
 mod table;
 pub mod torque_drag;
@@ -29,6 +30,8 @@ enum Command {
     Validate(validate::ValidateArgs),
     /// Stick-slip map of the coupled BHA model over top speed and WOB (rayon, CSV).
     Sweep(bha::SweepArgs),
+    /// Vertical versus horizontal BHA: both cases' stick-slip metrics side by side (001, 7.3).
+    CompareWells(compare_wells::CompareWellsArgs),
     /// Soft-string torque and drag along a surveyed well (001, 5.2).
     TorqueDrag(torque_drag::TorqueDragArgs),
     /// Print the scenario's rig and discretised drillstring as URDF.
@@ -55,6 +58,7 @@ pub fn main() -> i32 {
         Command::Run(args) => run::run(args),
         Command::Validate(args) => validate::run(args),
         Command::Sweep(args) => bha::run_sweep(args).map(|_| 0).map_err(Error::from),
+        Command::CompareWells(args) => compare_wells::run(args).map(|()| 0).map_err(Error::from),
         Command::TorqueDrag(args) => torque_drag::run(args).map(|()| 0).map_err(Error::from),
         Command::Urdf(args) => urdf::run(args),
     };

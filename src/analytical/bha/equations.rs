@@ -13,10 +13,20 @@
 //! `J phi'' = Q_phi + e_0 sin(phi) Q_X - e_0 cos(phi) Q_Y`,
 //! `X'' = e_0 sin(phi) phi'' + e_0 phi'^2 cos(phi) + Q_X / M`,
 //! `Y'' = -e_0 cos(phi) phi'' + e_0 phi'^2 sin(phi) + Q_Y / M`,
-//! with `Q_X = -k X - c_h |v| X'`, `Q_Y = -k Y - c_h |v| Y'` (restoring and hydrodynamic forces
-//! at the geometric centre) and `Q_phi = -k_T (phi - phi_rt) - c_v phi' - T`. In polar form
-//! the first is the printed torsional equation plus `e_0 k r sin(phi - theta)`.
+//! with `Q_X = -k X - c_h |v| X'`, `Q_Y = -k Y - c_h |v| Y' - W` (restoring and hydrodynamic
+//! forces at the geometric centre, lateral weight) and
+//! `Q_phi = -k_T (phi - phi_rt) - c_v phi' - T - T_fb sigma(phi') - W e_0 cos(phi)`. In polar
+//! form the first is the printed torsional equation plus `e_0 k r sin(phi - theta)`.
 //! Wall contact enters as impulses only ([`super::impact`]), so `F_r = F_theta = 0` here.
+//!
+//! Inclined hole (seed 5.2, derived in docs/bha.md, "Horizontal BHA (5.2)"): the same
+//! equations with the gravitational potential `V_g = W (Y + e_0 sin phi)` of the lumped mass
+//! (at its mass centre), `W = (2 L / pi) w_b sin(alpha)` the first-mode projection of the
+//! collar's buoyed weight per length `w_b` in a hole of inclination `alpha`, `Y` pointing to
+//! the high side; and the soft-string friction torque of the string in the well, split
+//! between the BHA (`T_fb`) and the table (`T_ft`), `sigma(w) = tanh(w / w_s)`. At
+//! `alpha = 0` with no string friction (a vertical well) `W = T_fb = T_ft = 0`: the vertical
+//! model of 5.1.
 
 use super::bit_rock::{TorqueLaw, weight_on_bit};
 use super::params::BhaScenario;
@@ -116,6 +126,56 @@ pub fn lateral_stiffness(ei: f64, span: f64, wob: f64, tob: f64) -> f64 {
         - PI.powi(3) * tob / (2.0 * span * span)
 }
 
+/// Gravity on the lumped collar in a hole of inclination `alpha` (seed 5.2; docs/bha.md).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Gravity {
+    /// Hole inclination at the BHA alpha (rad); 0 is vertical.
+    pub inclination: f64,
+    /// First-mode projection of the span's buoyed weight, `(2 L / pi) w_b` (N).
+    pub modal_weight: f64,
+}
+
+impl Gravity {
+    /// Lateral weight `W = (2 L / pi) w_b sin(alpha)` (N), toward the low side (-Y).
+    pub fn lateral_weight(&self) -> f64 {
+        self.modal_weight * self.inclination.sin()
+    }
+}
+
+/// Soft-string friction torque of the string lying on the wall (`src/well/`), lumped onto the
+/// two rotating ends of the model; each opposes its end's rotation as `T sigma(w)`,
+/// `sigma(w) = tanh(w / w_s)` (Coulomb, regularised so the integrator can cross w = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StringFriction {
+    /// Share carried by the BHA rotation phi (N m).
+    pub bit: f64,
+    /// Share carried by the rotary table phi_rt (N m).
+    pub top: f64,
+    /// Regularisation speed w_s (rad/s); unused when both shares are zero.
+    pub speed: f64,
+}
+
+impl StringFriction {
+    /// `sigma(w) = tanh(w / w_s)`, 0 without friction.
+    fn sign(&self, w: f64) -> f64 {
+        if self.speed > 0.0 {
+            (w / self.speed).tanh()
+        } else {
+            0.0
+        }
+    }
+
+    /// Friction torque on the BHA at bit speed `w` (N m).
+    pub fn on_bit(&self, w: f64) -> f64 {
+        self.bit * self.sign(w)
+    }
+
+    /// Friction torque on the table at table speed `w` (N m).
+    pub fn on_top(&self, w: f64) -> f64 {
+        self.top * self.sign(w)
+    }
+}
+
 /// The coupled model with parameters in SI units, ready to integrate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BhaModel {
@@ -173,14 +233,20 @@ pub struct BhaModel {
     pub torque_law: TorqueLaw,
     /// Set top speed omega_d (rad/s).
     pub top_speed: f64,
+    /// Lateral gravity (zero in a vertical hole).
+    pub gravity: Gravity,
+    /// Soft-string friction torque of the string in the well (zero in a vertical hole).
+    pub string_friction: StringFriction,
 }
 
 impl BhaModel {
-    /// Builds the model from a validated scenario.
+    /// Builds the model from a validated scenario; with a `[well]` table, its gravity and
+    /// string friction come from the well ([`super::well_coupling::WellLoads`]).
     ///
     /// The control voltage is set so that the steady drilling state at the set speed
     /// omega_d with WOB = F_0 is an equilibrium: `V_c = n K_m omega_d + R_m I_0`, with
-    /// `n K_m I_0 = T(F_0, omega_d) + (c_v + c_rt) omega_d` (seed 5.1 top and motor equations).
+    /// `n K_m I_0 = T(F_0, omega_d) + (c_v + c_rt) omega_d + T_fb + T_ft` (seed 5.1 top and
+    /// motor equations, plus the string friction of 5.2).
     pub fn new(sc: &BhaScenario) -> Self {
         let (b, d, a, bit, c) = (&sc.bha, &sc.drive, &sc.axial, &sc.bit, &sc.contact);
         let torque_law = TorqueLaw::new(bit, a.applied_wob, d.top_speed);
@@ -212,6 +278,10 @@ impl BhaModel {
             lobes: bit.lobes,
             torque_law,
             top_speed: d.top_speed,
+            gravity: sc.well_loads.map_or_else(Gravity::default, |w| w.gravity),
+            string_friction: sc
+                .well_loads
+                .map_or_else(StringFriction::default, |w| w.string_friction),
         };
         m.control_voltage = m.steady_voltage(d.top_speed);
         m
@@ -221,7 +291,9 @@ impl BhaModel {
     pub fn steady_voltage(&self, omega: f64) -> f64 {
         let nk = self.gear_ratio * self.motor_constant;
         let load = self.torque_law.torque(self.applied_wob, omega)
-            + (self.torsional_damping + self.table_damping) * omega;
+            + (self.torsional_damping + self.table_damping) * omega
+            + self.string_friction.on_bit(omega)
+            + self.string_friction.on_top(omega);
         nk * omega + self.resistance * load / nk
     }
 
@@ -229,11 +301,25 @@ impl BhaModel {
     /// and torque (Christoforou & Yigit 1997, 2003):
     /// `k = pi^4 E I / (2 L^3) - pi^2 WOB / (2 L) - pi^3 TOB / (2 L^2)`.
     pub fn lateral_stiffness(&self, wob: f64, tob: f64) -> f64 {
-        use std::f64::consts::PI;
-        let l = self.span;
-        PI.powi(4) * self.bending_stiffness / (2.0 * l.powi(3))
-            - PI * PI * wob / (2.0 * l)
-            - PI.powi(3) * tob / (2.0 * l * l)
+        lateral_stiffness(self.bending_stiffness, self.span, wob, tob)
+    }
+
+    /// Torque resisting the BHA rotation, wall contact and lateral coupling aside (seed 5.1
+    /// torsional equation, plus the string friction of 5.2):
+    /// `k_T (phi - phi_rt) + c_v phi' + T + T_fb sigma(phi')` (N m).
+    pub fn resisting_torque(&self, y: &[f64], tob: f64) -> f64 {
+        let w = y[state::OMEGA];
+        self.torsional_stiffness * (y[state::PHI] - y[state::PHI_RT])
+            + self.torsional_damping * w
+            + tob
+            + self.string_friction.on_bit(w)
+    }
+
+    /// Top torque: what the rotary table applies to the string,
+    /// `k_T (phi_rt - phi) + T_ft sigma(phi_rt')` (N m).
+    pub fn top_torque(&self, y: &[f64]) -> f64 {
+        self.torsional_stiffness * (y[state::PHI_RT] - y[state::PHI])
+            + self.string_friction.on_top(y[state::OMEGA_RT])
     }
 
     /// Weight on bit, torque on bit and lateral stiffness at state `y`.
@@ -268,8 +354,9 @@ impl BhaModel {
 
     /// Total energy (J) of the conservative part: kinetic energy of BHA, table and axial
     /// mass, strain energy of the lateral (at zero bit load), torsional and axial springs,
-    /// the potential `-F_0 (x - x(0))` of the constant axial load, and `L I^2 / 2`.
-    /// Conserved when all damping, the bit contact, `R_m` and `V_c` are zero.
+    /// the potential `-F_0 (x - x(0))` of the constant axial load, the lateral gravity
+    /// potential `W (Y + e_0 sin phi)`, and `L I^2 / 2`. Conserved when all damping, the
+    /// string friction, the bit contact, `R_m` and `V_c` are zero.
     pub fn energy(&self, y: &[f64]) -> f64 {
         use state::*;
         let (phi, w) = (y[PHI], y[OMEGA]);
@@ -286,6 +373,7 @@ impl BhaModel {
             + 0.5 * self.axial_mass * y[V_AXIAL].powi(2)
             + 0.5 * self.axial_stiffness * dx * dx
             - self.applied_wob * dx
+            + self.gravity.lateral_weight() * (y[Y] + e0 * phi.sin())
             + 0.5 * self.inductance * y[CURRENT].powi(2)
     }
 }
@@ -304,11 +392,14 @@ impl OdeSystem for BhaModel {
         let k = loads.lateral_stiffness;
         let speed = y[VX].hypot(y[VY]);
         // Generalised forces (seed 5.1): restoring k r and hydrodynamic c_h |v| v at the
-        // geometric centre; spring, viscous and bit torques on the rotation.
+        // geometric centre; spring, viscous, bit and string-friction torques on the rotation.
+        // Gravity (5.2) from V_g = W (Y + e_0 sin phi): -W on Y, -W e_0 cos(phi) on phi. The
+        // two cancel in phi'' (gravity acts at the mass centre, about which J is taken), which
+        // is why the printed torsional equation of 5.2 has no gravity term.
+        let gw = self.gravity.lateral_weight();
         let qx = -k * y[X] - self.hydro_damping * speed * y[VX];
-        let qy = -k * y[Y] - self.hydro_damping * speed * y[VY];
-        let qphi =
-            -self.torsional_stiffness * (phi - y[PHI_RT]) - self.torsional_damping * w - loads.tob;
+        let qy = -k * y[Y] - self.hydro_damping * speed * y[VY] - gw;
+        let qphi = -self.resisting_torque(y, loads.tob) - gw * e0 * cos_phi;
         let phi_dd = (qphi + e0 * sin_phi * qx - e0 * cos_phi * qy) / self.inertia;
         dydt[X] = y[VX];
         dydt[Y] = y[VY];
@@ -324,11 +415,10 @@ impl OdeSystem for BhaModel {
             + self.applied_wob
             - loads.wob)
             / self.axial_mass;
-        // Rotary table (5.1): (J_rt + n^2 J_m) phi_rt'' + k_T (phi_rt - phi) + c_rt phi_rt' = n K_m I.
+        // Rotary table (5.1): (J_rt + n^2 J_m) phi_rt'' + k_T (phi_rt - phi) + c_rt phi_rt'
+        // + T_ft sigma(phi_rt') = n K_m I (the last term: string friction, 5.2).
         let nk = self.gear_ratio * self.motor_constant;
-        dydt[OMEGA_RT] = (-self.torsional_stiffness * (y[PHI_RT] - phi)
-            - self.table_damping * y[OMEGA_RT]
-            + nk * y[CURRENT])
+        dydt[OMEGA_RT] = (-self.top_torque(y) - self.table_damping * y[OMEGA_RT] + nk * y[CURRENT])
             / self.top_inertia;
         // DC motor (5.1): L I' + R_m I + K_m n phi_rt' = V_c.
         dydt[CURRENT] = (self.control_voltage - self.resistance * y[CURRENT] - nk * y[OMEGA_RT])

@@ -2,7 +2,8 @@
 
 use super::simulate::Run;
 
-/// The metrics of issue 7, item 5.
+/// The metrics of issue 7, item 5, and the channel statistics of the vertical-versus-
+/// horizontal comparison (issue 8, item 3; seed 7.3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BhaMetrics {
     /// Stick-slip frequency (Hz): bit-speed oscillation frequency when the bit sticks;
@@ -23,6 +24,28 @@ pub struct BhaMetrics {
     pub bounce_fraction: f64,
     /// Wall impacts per second.
     pub impacts_per_second: f64,
+    /// Mean bit speed (rad/s).
+    pub mean_bit_speed: f64,
+    /// Mean rotary-table speed (rad/s).
+    pub mean_top_speed: f64,
+    /// Largest rotary-table speed (rad/s).
+    pub max_top_speed: f64,
+    /// Mean top torque (N m).
+    pub mean_top_torque: f64,
+    /// Largest top torque (N m).
+    pub max_top_torque: f64,
+    /// Largest torque on bit (N m).
+    pub max_tob: f64,
+    /// Mean lateral position toward the high side, Y (m): `-W/k` at rest in an inclined hole.
+    pub mean_lateral_y: f64,
+}
+
+fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
+}
+
+fn max(x: &[f64]) -> f64 {
+    x.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// Mean-crossing frequency with hysteresis: upward passages from below `mean - band` to
@@ -66,6 +89,7 @@ impl BhaMetrics {
         assert!(!time.is_empty(), "no samples after the transient");
         let ch = |name: &str| &rec.get(name).expect("BHA record channel")[start..];
         let (speed, wob, tob) = (ch("bit_speed"), ch("wob"), ch("tob"));
+        let (top_speed_ch, top_torque) = (ch("top_speed"), ch("top_torque"));
         let n = time.len() as f64;
         let share =
             |pred: &dyn Fn(usize) -> bool| (0..time.len()).filter(|&i| pred(i)).count() as f64 / n;
@@ -81,13 +105,19 @@ impl BhaMetrics {
                 None
             },
             oscillation_frequency,
-            bit_speed_max_ratio: speed.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
-                / top_speed,
+            bit_speed_max_ratio: max(speed) / top_speed,
             stick_fraction,
-            mean_wob: wob.iter().sum::<f64>() / n,
-            mean_tob: tob.iter().sum::<f64>() / n,
+            mean_wob: mean(wob),
+            mean_tob: mean(tob),
             bounce_fraction: share(&|i| wob[i] == 0.0),
             impacts_per_second: if span > 0.0 { impacts / span } else { 0.0 },
+            mean_bit_speed: mean(speed),
+            mean_top_speed: mean(top_speed_ch),
+            max_top_speed: max(top_speed_ch),
+            mean_top_torque: mean(top_torque),
+            max_top_torque: max(top_torque),
+            max_tob: max(tob),
+            mean_lateral_y: mean(ch("lateral_y")),
         }
     }
 }

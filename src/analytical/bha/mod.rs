@@ -3,6 +3,8 @@
 //! and hydrodynamic damping; BHA torsion against the drill pipe; axial bit motion on a lobed
 //! formation; rotary table driven by a DC motor; bit/rock torque by the seed's law or by
 //! Detournay's cutter law; borehole impacts by the Wang-Mason model.
+//! In an inclined or horizontal well (5.2) the same equations carry the lateral weight of the
+//! collar and the soft-string friction of the string ([`well_coupling`]).
 //! Equations, derivation and discrepancies with the printed forms: `docs/bha.md`.
 
 pub mod bit_rock;
@@ -13,6 +15,7 @@ pub mod params;
 pub mod simulate;
 pub mod sliding;
 pub mod sweep;
+pub mod well_coupling;
 
 pub use equations::BhaModel;
 pub use metrics::BhaMetrics;

@@ -8,6 +8,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use super::well_coupling::{WellLoads, WellParams, resolve};
+
 /// Bad scenario input: the file, the key (dotted path) and the reason.
 #[derive(Debug, thiserror::Error)]
 pub enum ParamError {
@@ -37,6 +39,10 @@ pub enum ParamError {
         /// Why it is rejected.
         reason: String,
     },
+    /// A survey, profile or string file of the `[well]` table is bad (names its file and
+    /// line or key) or the string does not fit the well.
+    #[error(transparent)]
+    Well(#[from] crate::well::WellError),
 }
 
 /// Time integration and output settings.
@@ -119,8 +125,15 @@ pub struct AxialParams {
     pub damping: f64,
     /// Axial string stiffness k_a (N/m).
     pub stiffness: f64,
-    /// Applied weight on bit F_0 (N).
+    /// Applied weight on bit F_0 (N). Required without a `[well]` table; with one it is
+    /// derived from the hook load ([`super::well_coupling`]) and must be left out.
+    #[serde(default = "unset")]
     pub applied_wob: f64,
+}
+
+/// Marks a value left out of the file (NaN), resolved or rejected by [`BhaScenario::parse`].
+fn unset() -> f64 {
+    f64::NAN
 }
 
 /// Which bit/rock law gives the torque on bit.
@@ -245,6 +258,12 @@ pub struct BhaScenario {
     pub bit: BitParams,
     /// Borehole contact.
     pub contact: ContactParams,
+    /// The surveyed well (seed 5.2); absent for the vertical model of 5.1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub well: Option<WellParams>,
+    /// What the well passes to the BHA, derived from `well` by [`BhaScenario::parse`].
+    #[serde(skip)]
+    pub well_loads: Option<WellLoads>,
 }
 
 impl BhaScenario {
@@ -263,13 +282,45 @@ impl BhaScenario {
             file: file.to_owned(),
             message: e.message().to_owned(),
         })?;
-        let scenario: Self = serde_path_to_error::deserialize(de).map_err(|e| ParamError::Key {
-            file: file.to_owned(),
-            key: e.path().to_string(),
-            reason: e.inner().message().to_owned(),
-        })?;
+        let mut scenario: Self =
+            serde_path_to_error::deserialize(de).map_err(|e| ParamError::Key {
+                file: file.to_owned(),
+                key: e.path().to_string(),
+                reason: e.inner().message().to_owned(),
+            })?;
+        scenario.resolve_well(file)?;
         scenario.validate(file)?;
         Ok(scenario)
+    }
+
+    /// With a `[well]` table, derives `axial.applied_wob` and [`Self::well_loads`] from it
+    /// (the rest of the scenario validated first, with F_0 = 0); without one, requires
+    /// `axial.applied_wob`.
+    fn resolve_well(&mut self, file: &Path) -> Result<(), ParamError> {
+        let err = |reason: &str| ParamError::Key {
+            file: file.to_owned(),
+            key: "axial.applied_wob".into(),
+            reason: reason.into(),
+        };
+        let given = !self.axial.applied_wob.is_nan();
+        let Some(well) = self.well.clone() else {
+            return if given {
+                Ok(())
+            } else {
+                Err(err("missing (required without a [well] table)"))
+            };
+        };
+        if given {
+            return Err(err(
+                "set by well.hook_load through the soft-string model; leave it out with a [well] table",
+            ));
+        }
+        self.axial.applied_wob = 0.0;
+        self.validate(file)?;
+        let loads = resolve(self, &well, file)?;
+        self.axial.applied_wob = loads.applied_wob;
+        self.well_loads = Some(loads);
+        Ok(())
     }
 
     /// Range checks; the error names the dotted key and the reason.

@@ -63,7 +63,8 @@ pub struct ImpactRecord {
 #[derive(Debug, Clone)]
 pub struct Run {
     /// Sampled channels: `bit_speed`, `top_speed`, `wob`, `tob`, `lateral_displacement`,
-    /// `axial_displacement`, `motor_current`, `wall_contact` (1 in sustained contact).
+    /// `axial_displacement`, `motor_current`, `wall_contact` (1 in sustained contact),
+    /// `top_torque` ([`BhaModel::top_torque`]), `lateral_y` (Y, toward the high side).
     pub record: Record,
     /// Every wall impact, in time order.
     pub impacts: Vec<ImpactRecord>,
@@ -89,7 +90,7 @@ fn remove_radial_velocity(y: &mut [f64]) {
 }
 
 /// Record channel layout.
-pub const CHANNELS: [(&str, &str); 8] = [
+pub const CHANNELS: [(&str, &str); 10] = [
     ("bit_speed", "rad/s"),
     ("top_speed", "rad/s"),
     ("wob", "N"),
@@ -98,6 +99,8 @@ pub const CHANNELS: [(&str, &str); 8] = [
     ("axial_displacement", "m"),
     ("motor_current", "A"),
     ("wall_contact", "-"),
+    ("top_torque", "N m"),
+    ("lateral_y", "m"),
 ];
 
 struct Wall {
@@ -244,6 +247,8 @@ pub fn simulate_from(
                     s[state::AXIAL],
                     s[state::CURRENT],
                     flag,
+                    model.top_torque(s),
+                    s[state::Y],
                 ],
             );
         };

@@ -8,11 +8,13 @@
 //! `2 M v / F` well below 1 ms. Its limit, sliding contact, is integrated instead
 //! (docs/bha.md, "sustained contact"). With `r' = r'' = 0` the printed equations (5.1, plus
 //! the erratum term) become, for unknowns `theta''`, `phi''` and `F_r`:
-//! `F_r = M r theta'^2 - k r + M e_0 (phi'^2 cos psi + phi'' sin psi)`,
+//! `F_r = M r theta'^2 - k r + M e_0 (phi'^2 cos psi + phi'' sin psi) - W sin theta`,
 //! `J phi'' = Q - F_r (mu sigma a + b)`, with `Q = -k_T (phi - phi_rt) - c_v phi' - T
-//! + c_h |v| r theta' e_0 cos psi - e_0 k r sin psi`, `a = R - e_0 cos psi`, `b = e_0 sin psi`,
-//! `sigma = tanh(S / v_reg)`,
-//! `M r theta'' = M e_0 (phi'^2 sin psi - phi'' cos psi) - mu sigma F_r - c_h |v| r theta'`.
+//! - T_fb sigma_s(phi') + c_h |v| r theta' e_0 cos psi - e_0 k r sin psi`, `a = R - e_0 cos psi`,
+//! `b = e_0 sin psi`, `sigma = tanh(S / v_reg)`,
+//! `M r theta'' = M e_0 (phi'^2 sin psi - phi'' cos psi) - W cos theta - mu sigma F_r - c_h |v| r theta'`,
+//! where `W` is the lateral weight of an inclined hole (5.2; zero when vertical) and `T_fb` the
+//! string friction carried by the BHA ([`super::equations::StringFriction`]).
 
 use super::equations::{BhaModel, polar, state};
 use crate::integrate::{Direction, Event, OdeSystem};
@@ -57,15 +59,16 @@ impl OnWall<'_> {
         let sigma = (slip / self.slip_regularisation).tanh();
         let (a, b) = (m.collar_radius - e0 * cos_p, e0 * sin_p);
         let d = self.friction * sigma * a + b;
-        let f_a = mm * r * thd * thd - k * r + mm * e0 * w * w * cos_p;
+        let gw = m.gravity.lateral_weight();
+        let (sin_t, cos_t) = p.theta.sin_cos();
+        let f_a = mm * r * thd * thd - k * r + mm * e0 * w * w * cos_p - gw * sin_t;
         let f_b = mm * e0 * sin_p;
-        let q =
-            -m.torsional_stiffness * (phi - y[state::PHI_RT]) - m.torsional_damping * w - loads.tob
-                + m.hydro_damping * v * r * thd * e0 * cos_p
-                - e0 * k * r * sin_p;
+        let q = -m.resisting_torque(y, loads.tob) + m.hydro_damping * v * r * thd * e0 * cos_p
+            - e0 * k * r * sin_p;
         let phi_dd = (q - d * f_a) / (m.inertia + d * f_b);
         let normal_force = f_a + f_b * phi_dd;
         let theta_dd = (mm * e0 * (w * w * sin_p - phi_dd * cos_p)
+            - gw * cos_t
             - self.friction * sigma * normal_force
             - m.hydro_damping * v * r * thd)
             / (mm * r);
