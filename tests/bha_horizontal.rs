@@ -156,8 +156,9 @@ fn static_deflection_under_gravity_is_w_over_k_and_matches_beam_theory() {
     assert!((w - 2.0 * l / PI * w_b).abs() < 1e-9 * w, "{w}");
     let delta = w / k0;
     // Euler-Bernoulli, simply supported span under a uniform load: mid-span deflection
-    // 5 q L^4 / (384 E I). The one-mode Galerkin value 4 q L^4 / (pi^5 E I) is 0.39 % smaller
-    // (1536 / (5 pi^5) = 1.0039): tolerance 0.5 %.
+    // 5 q L^4 / (384 E I). The one-mode Galerkin value 4 q L^4 / (pi^5 E I) is 0.39 % larger
+    // (1536 / (5 pi^5) = 1.0039; the modal series' next term, n = 3, is negative at mid-span):
+    // tolerance 0.5 %.
     let beam = 5.0 * w_b * l.powi(4) / (384.0 * ei);
     assert!((delta / beam - 1.0).abs() < 5e-3, "{delta} vs beam {beam}");
     assert!(delta < m.clearance, "hangs clear of the wall: {delta}");
@@ -425,4 +426,50 @@ fn compare_wells_bad_input_exits_2_naming_file_and_field() {
         &["compare-wells", "--duration", "10"],
         &["--duration", "simulation.transient"],
     );
+}
+
+#[test]
+fn collar_resting_on_the_low_side_wall_carries_its_weight_less_the_spring() {
+    use rackdrill::analytical::bha::sliding::OnWall;
+    // Sustained contact (sliding.rs) with gravity: a collar without eccentricity at rest on
+    // the low side (theta = -pi/2, r = c) presses the wall with F_r = W - k c, the weight
+    // less the spring's pull toward the axis. The scenario's collar hangs clear of the wall
+    // (W < k c), so the weight is doubled past the clearance: W = 2 k c, F_r = k c.
+    let sc = load(HORIZONTAL);
+    let mut m = conservative(&sc);
+    m.eccentricity = 0.0;
+    let k0 = m.lateral_stiffness(0.0, 0.0);
+    let c = m.clearance;
+    m.gravity.modal_weight = 2.0 * k0 * c / m.gravity.inclination.sin();
+    let wall = OnWall {
+        model: &m,
+        friction: sc.contact.friction,
+        slip_regularisation: sc.contact.slip_regularisation,
+    };
+    let at = |theta: f64| {
+        let mut y = [0.0; state::DIM];
+        y[state::X] = c * theta.cos();
+        y[state::Y] = c * theta.sin();
+        y[state::AXIAL] = m.x0 + m.applied_wob / m.axial_stiffness;
+        wall.solve(&y)
+    };
+    let ws = at(-PI / 2.0);
+    // Rounding of cos(-pi/2) ~ 6e-17 and of the force terms: 1e-12 relative.
+    assert!((ws.normal_force - k0 * c).abs() < 1e-12 * k0 * c, "{ws:?}");
+    assert!(
+        ws.theta_dd.abs() < 1e-12 && ws.phi_dd.abs() < 1e-12,
+        "{ws:?}"
+    );
+    // Displaced by eps along the wall, at rest: no slip, so no friction, and the weight's
+    // tangential component pulls it back like a pendulum of length c:
+    // M c theta'' = -W cos(theta), F_r = W (-sin theta) - k c.
+    let eps = 0.1;
+    let ws = at(-PI / 2.0 + eps);
+    let w = m.gravity.lateral_weight();
+    let expected = -w * eps.sin() / (m.mass * c);
+    assert!(
+        (ws.theta_dd - expected).abs() < 1e-12 * expected.abs(),
+        "{ws:?}"
+    );
+    assert!((ws.normal_force - (w * eps.cos() - k0 * c)).abs() < 1e-9 * w);
 }
