@@ -473,3 +473,47 @@ fn collar_resting_on_the_low_side_wall_carries_its_weight_less_the_spring() {
     );
     assert!((ws.normal_force - (w * eps.cos() - k0 * c)).abs() < 1e-9 * w);
 }
+
+#[test]
+fn slant_well_loads_match_closed_forms() {
+    // A straight hole at 30 degrees from the surface: every element has the side force
+    // w_b dL sin(a) and no curvature, so the soft-string loads have closed forms
+    // (seed 5.2, straight sections): H_off = cos(a) beta g sum(m L), friction torque
+    // mu r w_b L sin(a) per section; the drill pipe's share splits linearly along it (half
+    // to each end), the BHA's goes to the bit.
+    let a = 30f64.to_radians();
+    let dir = tempfile::tempdir().unwrap();
+    let survey = dir.path().join("slant.csv");
+    std::fs::write(
+        &survey,
+        "md_m,inc_deg,azi_deg\n0,30,45\n1000,30,45\n2466.2,30,45\n",
+    )
+    .unwrap();
+    let hook_load = 3e5;
+    let text = horizontal_with_well(&format!(
+        "survey = {:?}\nstring = {:?}\nhook_load = {hook_load}\nfriction_speed = 0.02",
+        survey.display().to_string(),
+        manifest(STRING)
+    ));
+    let sc = BhaScenario::parse(&text, &dir.path().join("s.toml")).unwrap();
+    let w = sc.well_loads.unwrap();
+    let wb = |m: f64| BETA * G * m;
+    let off_bottom: f64 = SECTIONS.iter().map(|(m, l)| wb(*m) * l).sum::<f64>() * a.cos();
+    // Sums of ~100 terms of ~1e4 N: rounding ~1e-9 N; 1e-6 N is far below any physics.
+    assert!((w.off_bottom_hook_load - off_bottom).abs() < 1e-6, "{w:?}");
+    assert!((w.applied_wob - (off_bottom - hook_load)).abs() < 1e-6);
+    assert!((w.gravity.inclination - a).abs() < 1e-12);
+    let span = sc.bha.span;
+    let lateral = 2.0 * span / PI * wb(SECTIONS[0].0) * a.sin();
+    assert!((w.gravity.lateral_weight() - lateral).abs() < 1e-9 * lateral);
+    // mu = 0.25; contact radii: collar ODs / 2, drill-pipe tool joint 0.1778 / 2.
+    let mu = 0.25;
+    let radii = [0.171 / 2.0, 0.140 / 2.0, 0.1778 / 2.0];
+    let torque = |k: usize| mu * radii[k] * wb(SECTIONS[k].0) * SECTIONS[k].1 * a.sin();
+    let on_bit = torque(0) + torque(1) + 0.5 * torque(2);
+    let on_top = 0.5 * torque(2);
+    let f = w.string_friction;
+    assert!((f.bit - on_bit).abs() < 1e-9 * on_bit, "{f:?} vs {on_bit}");
+    assert!((f.top - on_top).abs() < 1e-9 * on_top, "{f:?} vs {on_top}");
+    assert!((w.surface_torque - (w.bit_torque + on_bit + on_top)).abs() < 1e-9 * w.surface_torque);
+}
