@@ -1,18 +1,35 @@
 //! Prototype speed (issue 3): simulated seconds per wall second for the reference tripping case
 //! (motors, mud, rigid rack and pinion) at n = 100, 300 and 1000 pipe elements. Target at
 //! n = 300: at least 5 (five times faster than real time) on one core.
+//!
+//! Gear cost (issue 4): the same n = 300 case with the reference gear's `mesh_spring` and
+//! `tooth_contact` couplings on its 8 pinions (multirate mesh, `prototype::gear_drive`); the
+//! target is at most twice the rigid case's wall time.
 
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use rackdrill::gear::iso6336::iso6336_stiffness;
+use rackdrill::gear::{Coupling, GearGeometry, GearMesh, ImpactLaw, MeshSpring};
+use rackdrill::prototype::gear_drive::GearParams;
 use rackdrill::prototype::model::{Prototype, PrototypeParams};
 
+/// The reference gear at a coupling level (`None`: rigid).
+fn gear(coupling: Option<Coupling>) -> Option<GearParams> {
+    coupling.map(|c| {
+        let mut g = GearGeometry::reference();
+        g.rack_length = 45.0;
+        GearParams::steel_disc(GearMesh::new(g, c).expect("reference gear"))
+    })
+}
+
 /// Steps one simulated second of a freshly built, already started (1 s) tripping run.
-fn one_simulated_second(n: usize, iters: u64) -> Duration {
+fn one_simulated_second(n: usize, coupling: Option<Coupling>, iters: u64) -> Duration {
     let mut total = Duration::ZERO;
     for _ in 0..iters {
-        let mut p =
-            Prototype::new(PrototypeParams::reference_tripping(n)).expect("reference builds");
+        let mut params = PrototypeParams::reference_tripping(n);
+        params.gear = gear(coupling);
+        let mut p = Prototype::new(params).expect("reference builds");
         let steps = (1.0 / p.substep).round() as usize;
         for _ in 0..steps {
             p.step().expect("stable");
@@ -31,9 +48,9 @@ fn tripping(c: &mut Criterion) {
     g.sample_size(10);
     for n in [100, 300, 1000] {
         g.bench_function(format!("n={n}"), |b| {
-            b.iter_custom(|iters| one_simulated_second(n, iters))
+            b.iter_custom(|iters| one_simulated_second(n, None, iters))
         });
-        let wall = one_simulated_second(n, 3).as_secs_f64() / 3.0;
+        let wall = one_simulated_second(n, None, 3).as_secs_f64() / 3.0;
         println!(
             "prototype tripping n = {n}: {:.2} simulated s per wall s",
             1.0 / wall
@@ -42,5 +59,44 @@ fn tripping(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, tripping);
+fn gear_cost(c: &mut Criterion) {
+    let iso = iso6336_stiffness(&GearGeometry::reference());
+    let couplings = [
+        (
+            "mesh_spring",
+            Coupling::MeshSpring(MeshSpring {
+                stiffness: iso.mesh_total,
+                damping: 2.0e5,
+            }),
+        ),
+        (
+            "tooth_contact",
+            Coupling::ToothContact(ImpactLaw {
+                stiffness: iso.single_total,
+                exponent: 1.0,
+                max_damping: 2.0e5,
+                damping_depth: 1.0e-5,
+                friction: 0.0,
+                friction_velocity: 0.01,
+            }),
+        ),
+    ];
+    let mut g = c.benchmark_group("prototype_tripping_n300_gear_one_simulated_second");
+    g.sample_size(10);
+    let rigid = one_simulated_second(300, None, 3).as_secs_f64() / 3.0;
+    for (name, coupling) in couplings {
+        g.bench_function(name, |b| {
+            b.iter_custom(|iters| one_simulated_second(300, Some(coupling), iters))
+        });
+        let wall = one_simulated_second(300, Some(coupling), 3).as_secs_f64() / 3.0;
+        println!(
+            "prototype tripping n = 300, {name}: {:.2} simulated s per wall s, {:.2} x the rigid wall time",
+            1.0 / wall,
+            wall / rigid
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, tripping, gear_cost);
 criterion_main!(benches);

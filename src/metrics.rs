@@ -251,8 +251,11 @@ pub fn tripping(r: &Record, v_hoist: f64, t_ramp: f64) -> MetricSet {
         ),
         (
             "oscillation_frequency",
-            Metric::maybe(frequency_zero_crossings(t, acc, t_ramp), "Hz", || {
-                "fewer than three zero crossings of the BHA acceleration after the ramp".into()
+            // The FFT peak, not the zero crossings: tooth contact adds the tooth-passing ripple
+            // (v / p = 6.4 Hz at 0.5 m/s), which multiplies the zero crossings of a decaying
+            // first mode but leaves its spectral peak in place.
+            Metric::maybe(frequency_fft(t, acc, t_ramp), "Hz", || {
+                "no spectral peak of the BHA acceleration after the ramp".into()
             }),
         ),
     ]

@@ -1,6 +1,7 @@
 //! `rackdrill validate [--case NAME|all] [--json] [--rerun MODE]`: the agreement report (issue 5).
 
 use clap::Args;
+use rayon::prelude::*;
 
 use super::CmdResult;
 use crate::error::Error;
@@ -39,10 +40,18 @@ pub fn run(args: &ValidateArgs) -> CmdResult {
     };
     let sink = super::rerun_sink(args.rerun.as_ref())?;
     let bar = super::progress(names.len() as u64, "validating");
+    // The cases are independent: run them on all cores, log them in report order.
+    let results: Vec<_> = names
+        .par_iter()
+        .map(|name| {
+            let r = validation::run_case(name);
+            bar.inc(1);
+            r
+        })
+        .collect();
     let mut cases = Vec::new();
-    for name in &names {
-        bar.set_message(name.to_string());
-        let (case, runs) = validation::run_case(name)?;
+    for (name, result) in names.iter().zip(results) {
+        let (case, runs) = result?;
         let scenario =
             crate::scenario::Scenario::load(&super::shipped_scenario(&format!("{name}.toml"))).ok();
         super::log_runs(
@@ -52,7 +61,6 @@ pub fn run(args: &ValidateArgs) -> CmdResult {
             &runs,
         )?;
         cases.push(case);
-        bar.inc(1);
     }
     bar.finish_and_clear();
     let report = Report::new(cases);

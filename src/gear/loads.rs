@@ -184,7 +184,8 @@ pub fn contact_ratio_geometric(g: &GearGeometry) -> f64 {
 ///   1 % of the largest mesh force of any pinion), the most over all pinions;
 /// - `max_tooth_force`, `max_root_stress`: over all pinions and samples;
 /// - `load_sharing_min` over the `engaged` (driven) pinions, at samples whose mean load is at
-///   least 5 % of the largest (a share through the backlash is undefined);
+///   least 25 % of the largest: a share is undefined while the pinions cross the backlash one
+///   after the other at a load reversal;
 /// - `contact_ratio_measured` from pinion 1's tooth pairs over the constant-speed samples
 ///   (`|a| < 0.01 m/s^2`, `|v| > 0.01 m/s` of the top drive), `None` without any;
 /// - `contact_ratio_geometric`.
@@ -243,7 +244,7 @@ pub fn record_metrics(
         ),
         (
             "load_sharing_min",
-            Metric::maybe(load_sharing_min(&rows, 0.05 * peak), "1", || {
+            Metric::maybe(load_sharing_min(&rows, 0.25 * peak), "1", || {
                 "no sample with a mesh load".into()
             }),
         ),

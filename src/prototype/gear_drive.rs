@@ -29,7 +29,8 @@ pub const PINION_DENSITY: f64 = 7850.0;
 pub const SPACING_PITCHES: f64 = 8.125;
 
 /// Largest `omega_m h_m` of the mesh subcycles: symplectic Euler is stable below 2; 0.5 keeps the
-/// mesh mode's period resolved by 12 subcycles.
+/// mesh mode's period resolved by 12 subcycles (at 1.0 the validation rows degraded: measured,
+/// `docs/gears.md`).
 pub const MESH_OMEGA_H: f64 = 0.5;
 
 /// The gear of a compliant coupling.

@@ -433,6 +433,11 @@ impl Prototype {
                 bodies[index[&rapier.link_body[l]]].weight_mass += i.mass;
             }
         }
+        // The derrick's distributed weight acts on its coordinate with m_d g / 2 against the
+        // inertia m_d / 3 of its URDF link (000 2.1).
+        if let Some(d) = params.rig.derrick {
+            bodies[rack].weight_mass += d.weight_mass - d.mass;
+        }
         // Fluid on the pipe nodes and the BHA: submerged steel, lumped drag c' l_k.
         for (k, &b) in node_body.iter().enumerate() {
             let lumped_length = if k == 0 || k == n { dl / 2.0 } else { dl };
@@ -527,6 +532,24 @@ impl Prototype {
                 tr.z = bodies[sp.child].z0 + shift;
                 rb.set_translation(tr, true);
                 below -= buoyed(&bodies[sp.child]);
+            }
+            if let Some(d) = params.rig.derrick {
+                // The derrick spring carries everything on the rack, its own body included:
+                // every body but the ground sits lower by `sum buoyed / k_d` (000 2.1, the static
+                // deflection).
+                let load: f64 = (0..bodies.len())
+                    .filter(|&i| i != ground)
+                    .map(|i| buoyed(&bodies[i]))
+                    .sum();
+                let drop = load / d.stiffness;
+                for (i, b) in bodies.iter().enumerate() {
+                    if i != ground {
+                        let rb = &mut rapier.world.bodies[b.handle];
+                        let mut tr = rb.translation();
+                        tr.z -= drop;
+                        rb.set_translation(tr, true);
+                    }
+                }
             }
         }
         rapier.world.integration_parameters.dt = substep;

@@ -87,6 +87,7 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
         let sdof = DerrickSdof::of(&s.rig.derrick, s.simulation.gravity);
         DerrickParams {
             mass: sdof.mass / 3.0,
+            weight_mass: sdof.mass / 2.0,
             stiffness: sdof.stiffness,
             damping: 0.0,
         }

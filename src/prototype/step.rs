@@ -321,8 +321,10 @@ impl Prototype {
                 });
             }
         }
-        let travel = st.z[c] - self.start_z[c];
-        if travel < self.travel[0] - 1e-9 || travel > self.travel[1] + 1e-9 {
+        // Travel along the rack (the derrick moves the rack; the mesh deflects and the backlash
+        // lets the carriage settle below its start by up to a millimetre): 1 cm of slack.
+        let travel = (st.z[c] - st.z[self.rack]) - (self.start_z[c] - self.start_z[self.rack]);
+        if travel < self.travel[0] - 0.01 || travel > self.travel[1] + 0.01 {
             return Err(PrototypeError::Unstable {
                 time: st.time,
                 reason: format!(

@@ -24,8 +24,11 @@ use super::error::PrototypeError;
 /// scenario data applied as a force element.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DerrickParams {
-    /// Equivalent (participating) mass of the derrick (kg).
+    /// Equivalent (participating) mass of the derrick (kg): `m_d / 3` for a uniform bar.
     pub mass: f64,
+    /// Mass whose weight loads the derrick coordinate (kg): the generalised force of the bar's
+    /// own weight, `m_d g / 2` (000 2.1), so `m_d / 2`; it differs from the inertia `m_d / 3`.
+    pub weight_mass: f64,
     /// Equivalent vertical stiffness (N/m).
     pub stiffness: f64,
     /// Equivalent viscous damping (N s/m).
