@@ -79,3 +79,58 @@ fn drilling_steady_rop_and_displacement_match_the_analytical_model() {
         );
     }
 }
+
+/// `run load_reversal.toml --model prototype --json` (issue 4, item 5): the gear metrics and
+/// parameters. The geometric contact ratio of a pinion on a rack is checked against its closed
+/// form `(sqrt(r_a^2 - r_b^2) - r sin a + h_a m / sin a) / (pi m cos a)` (Niemann, Maschinen-
+/// elemente II, rack-and-pinion contact length over the base pitch): 1.7688 for z = 20,
+/// m = 25 mm, 20 deg, h_a = 1.
+#[test]
+fn load_reversal_json_reports_the_gear_loads() {
+    let out = Command::new(env!("CARGO_BIN_EXE_rackdrill"))
+        .args([
+            "run",
+            "assets/scenarios/load_reversal.toml",
+            "--model",
+            "prototype",
+            "--json",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = &j["metrics"];
+    for name in [
+        "flank_switches",
+        "max_tooth_force",
+        "max_root_stress",
+        "load_sharing_min",
+        "contact_ratio_geometric",
+    ] {
+        assert!(m[name]["value"].is_number(), "{name}: {}", m[name]);
+    }
+    // The mesh reverses twice (pull, push, pull), each pinion on its loaded flank once each way.
+    assert_eq!(m["flank_switches"]["value"], 2.0);
+    let (r, mm, a, ha) = (0.25_f64, 0.025_f64, 20f64.to_radians(), 1.0);
+    let (ra, rb) = (r + ha * mm, r * a.cos());
+    let eps = ((ra * ra - rb * rb).sqrt() - r * a.sin() + ha * mm / a.sin())
+        / (std::f64::consts::PI * mm * a.cos());
+    let geometric = m["contact_ratio_geometric"]["value"].as_f64().unwrap();
+    assert!((geometric - eps).abs() < 1e-9, "{geometric} vs {eps}");
+    // The largest tooth force carries at least the largest pull per pinion along the line of
+    // action, F / cos(alpha) shared by at most two pairs.
+    let pull = m["mesh_force_pull_max"]["value"].as_f64().unwrap();
+    let tooth = m["max_tooth_force"]["value"].as_f64().unwrap();
+    assert!(tooth >= 0.5 * pull / a.cos(), "{tooth} vs {pull}");
+    let p = &j["parameters"];
+    assert_eq!(p["module"], 0.025);
+    assert_eq!(p["pinion_teeth"], 20.0);
+    assert_eq!(p["pressure_angle_deg"], 20.0);
+    assert_eq!(p["addendum_coeff"], 1.0);
+    assert_eq!(p["reversals"], 2.0);
+}

@@ -123,6 +123,10 @@ pub fn log_runs(
         let viz = |e: crate::viz::VizError| Error::Usage(e.to_string());
         for out in runs {
             sink.log_series(prefix, out).map_err(viz)?;
+            for e in crate::viz::events::events(out) {
+                sink.log_event(prefix, e.time, e.level, &e.text)
+                    .map_err(viz)?;
+            }
         }
         if let (Some(s), Some(first)) = (scenario, runs.first()) {
             sink.log_world(prefix, s, first, 30).map_err(viz)?;

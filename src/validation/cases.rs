@@ -10,7 +10,7 @@ use crate::integrate::{OutputClock, rk4};
 use crate::metrics;
 use crate::output::RunOutput;
 use crate::prototype::{self, Fidelity};
-use crate::scenario::{MassModel, Operation, Scenario, StringProperties};
+use crate::scenario::{GearCoupling, MassModel, Operation, Scenario, StringProperties};
 
 /// Case names, in report order.
 pub const CASES: &[&str] = &["derrick", "tripping_out", "drilling_start", "load_reversal"];
@@ -135,7 +135,7 @@ fn derrick() -> Result<Vec<Row>, Error> {
     let mean = x.iter().sum::<f64>() / x.len() as f64;
     let freq = metrics::frequency_zero_crossings(&t, &x, 0.0);
     let remark = "closed form of 2.1 against its RK4-integrated equation of motion (the prototype's \
-                  derrick body carries the rig load and weighs m_d/3 g, see docs/validation.md)";
+                  derrick body has the inertia m_d/3 and the generalised weight m_d g/2 of 2.1)";
     Ok(vec![
         Row::new(
             "static_deflection",
@@ -164,6 +164,7 @@ fn verify_and_run(
     s: &Scenario,
     names: [&str; 4],
     remark: &str,
+    full_fidelity: Fidelity,
 ) -> Result<(Vec<Row>, RunOutput, RunOutput), Error> {
     let duration = s.simulation.duration;
     let tol = Some(VERIFICATION_TOLERANCE);
@@ -180,7 +181,7 @@ fn verify_and_run(
     let full = prototype::run(
         &with_elements(s, FULL_ELEMENTS, MassModel::Lumped),
         duration,
-        Fidelity::FULL,
+        full_fidelity,
     )?;
     Ok((rows, seed, full))
 }
@@ -196,6 +197,7 @@ fn tripping() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
             "oscillation_frequency",
         ],
         "n = 10 lumped, rigid coupling, ideal drive: same physics, two codes",
+        Fidelity::FULL,
     )?;
     rows.extend(validate_rows(
         &seed,
@@ -204,9 +206,9 @@ fn tripping() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
             (
                 "bha_peak_accel",
                 0.076,
-                "the seed's single consistent element (n = 1) against n = 100 lumped with derrick spring and \
-                 motors; one element has a modal, not a wave, response to the ramp. Closed by the n-element \
-                 model: at n = 10 it matches the prototype to 0.1 % (verification rows)",
+                "the seed's single consistent element (n = 1) against n = 100 lumped with derrick spring, \
+                 motors and tooth contact; one element has a modal, not a wave, response to the ramp. Closed \
+                 by the n-element model: at n = 10 it matches the prototype to 0.1 % (verification rows)",
             ),
             (
                 "time_to_steady_velocity",
@@ -219,9 +221,10 @@ fn tripping() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
             (
                 "oscillation_frequency",
                 0.05,
-                "4.2 % is Rayleigh's one-element estimate against the continuum (convergence rows), the rest \
-                 is the velocity loop of the hydraulic motors, which makes the top compliant instead of \
-                 rigid. Closed by n >= 4 and a compliant top connection with the loop's stiffness",
+                "FFT peak of the BHA acceleration; 4.2 % is Rayleigh's one-element estimate against the \
+                 continuum (convergence rows), the rest is the velocity loop of the hydraulic motors and the \
+                 mesh compliance, which make the top compliant instead of rigid. Closed by n >= 4 and a \
+                 compliant top connection with the loop's stiffness",
             ),
         ],
     ));
@@ -276,6 +279,13 @@ fn drilling() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
             "steady_bit_displacement",
         ],
         "n = 10 lumped chain lowered at v_top with F_wob on the bit: same physics, two codes",
+        // 2.3 prescribes the top-drive velocity: the ideal drive and the rigid coupling, with the
+        // derrick spring. Tooth contact needs the motors' velocity loop, which stalls the top
+        // drive at n = 100 (docs/validation.md, "Open").
+        Fidelity {
+            coupling: Some(GearCoupling::Rigid),
+            ..Fidelity::FULL
+        },
     )?;
     rows.extend(validate_rows(
         &seed,

@@ -5,8 +5,9 @@
 //!   prototype side by side under one quantity (`plots/hook_load/analytical`, ...);
 //! - `world/...` (Z up): derrick, rack, carriage, pinions, top drive and the string segments,
 //!   with transforms at the output rate and segments coloured by axial force;
-//! - `events`: text log of notable events (saturation, instability stops).
+//! - `events`: text log of notable events (motor saturation, flank changes; [`events`]).
 
+pub mod events;
 mod mode;
 #[cfg(feature = "viz")]
 mod sink;

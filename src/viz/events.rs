@@ -1,0 +1,122 @@
+//! Events of a finished run, read from its record (issue 6, item 4): what the sink logs as
+//! `TextLog` entries under `events`. Pure functions of the record, so they are tested without
+//! Rerun.
+
+use crate::output::RunOutput;
+
+/// One event: time (s), level (`INFO`, `WARN`), text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// Simulated time (s).
+    pub time: f64,
+    /// Rerun text-log level.
+    pub level: &'static str,
+    /// What happened.
+    pub text: String,
+}
+
+/// The events of a run:
+/// - the motors saturating and recovering (channel `motor_saturated`);
+/// - every change of the loaded flank of pinion k (channels `mesh_force_k`, outside 1 % of the
+///   largest mesh force of any pinion, as `gear::loads::record_metrics` counts them with
+///   `loaded_sign_changes`).
+pub fn events(out: &RunOutput) -> Vec<Event> {
+    let r = &out.record;
+    let mut ev = Vec::new();
+    if let Some(sat) = r.get("motor_saturated") {
+        let mut last = 0.0;
+        for (&t, &s) in r.time.iter().zip(sat) {
+            if s != last {
+                ev.push(Event {
+                    time: t,
+                    level: if s > 0.0 { "WARN" } else { "INFO" },
+                    text: format!(
+                        "{}: motors {} their torque limit",
+                        out.model,
+                        if s > 0.0 { "reach" } else { "leave" }
+                    ),
+                });
+            }
+            last = s;
+        }
+    }
+    let forces: Vec<(usize, &[f64])> = (1..)
+        .map_while(|k| r.get(&format!("mesh_force_{k}")).map(|f| (k, f)))
+        .collect();
+    let largest = forces
+        .iter()
+        .map(|(_, f)| crate::metrics::peak_abs(f))
+        .fold(0.0, f64::max);
+    let band = 0.01 * largest;
+    for (k, f) in forces {
+        let mut last = 0.0;
+        for (&t, &x) in r.time.iter().zip(f) {
+            if x.abs() < band {
+                continue;
+            }
+            if last != 0.0 && x.signum() != last {
+                ev.push(Event {
+                    time: t,
+                    level: "INFO",
+                    text: format!(
+                        "{}: pinion {k} changes flank to the {} flank ({:.0} N)",
+                        out.model,
+                        if x > 0.0 {
+                            "drive (pull)"
+                        } else {
+                            "coast (push)"
+                        },
+                        x
+                    ),
+                });
+            }
+            last = x.signum();
+        }
+    }
+    ev.sort_by(|a, b| a.time.total_cmp(&b.time));
+    ev
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metrics::MetricSet;
+    use crate::record::Record;
+
+    fn run(channels: &[(&str, &str)], rows: &[[f64; 3]]) -> RunOutput {
+        let mut r = Record::new(channels);
+        for row in rows {
+            r.push(row[0], &row[1..]);
+        }
+        RunOutput {
+            scenario: "test".into(),
+            model: "prototype".into(),
+            parameters: Vec::new(),
+            metrics: MetricSet::new(),
+            record: r,
+        }
+    }
+
+    /// Saturation on at 0.1 s and off at 0.3 s; pinion 1 pulls, rattles at 1 N (ignored), pushes
+    /// at 0.3 s: one flank change, at the first loaded sample past zero.
+    #[test]
+    fn saturation_and_flank_changes() {
+        let out = run(
+            &[("motor_saturated", "1"), ("mesh_force_1", "N")],
+            &[
+                [0.0, 0.0, 1000.0],
+                [0.1, 1.0, 500.0],
+                [0.2, 1.0, -1.0],
+                [0.3, 0.0, -800.0],
+            ],
+        );
+        let ev = events(&out);
+        let times: Vec<f64> = ev.iter().map(|e| e.time).collect();
+        assert_eq!(times, [0.1, 0.3, 0.3]);
+        assert!(
+            ev.iter()
+                .any(|e| e.text.contains("pinion 1 changes flank to the coast"))
+        );
+        assert_eq!(ev.iter().filter(|e| e.level == "WARN").count(), 1);
+    }
+}
