@@ -93,8 +93,13 @@ pub fn metrics_json(m: &BhaMetrics) -> Value {
 /// Runs a BHA scenario file and returns
 /// `{"scenario","model":"bha","parameters":{...},"metrics":{NAME:{"value","unit","note"?}}}`.
 pub fn run_bha(path: &Path) -> Result<Value, BhaCliError> {
+    run_bha_with_record(path).map(|(v, _)| v)
+}
+
+/// [`run_bha`] and the run's time series (for the Rerun sink).
+pub fn run_bha_with_record(path: &Path) -> Result<(Value, crate::record::Record), BhaCliError> {
     let sc = BhaScenario::load(path)?;
-    let (_, m) = run_scenario(&sc)?;
+    let (run, m) = run_scenario(&sc)?;
     let model = BhaModel::new(&sc);
     let mut params = Map::new();
     flatten(
@@ -119,12 +124,13 @@ pub fn run_bha(path: &Path) -> Result<Value, BhaCliError> {
         "derived.torsional_frequency".into(),
         json!((model.torsional_stiffness / model.inertia).sqrt() / (2.0 * std::f64::consts::PI)),
     );
-    Ok(json!({
+    let v = json!({
         "scenario": sc.name,
         "model": "bha",
         "parameters": Value::Object(params),
         "metrics": metrics_json(&m),
-    }))
+    });
+    Ok((v, run.record))
 }
 
 /// `rackdrill sweep`: the stick-slip map over set top speed and applied WOB.

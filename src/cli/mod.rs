@@ -128,8 +128,13 @@ pub fn log_runs(
                     .map_err(viz)?;
             }
         }
-        if let (Some(s), Some(first)) = (scenario, runs.first()) {
-            sink.log_world(prefix, s, first, 30).map_err(viz)?;
+        // The 3D rig follows the prototype's run where there is one (it has the positions).
+        let world = runs
+            .iter()
+            .find(|r| r.model == "prototype")
+            .or(runs.first());
+        if let (Some(s), Some(run)) = (scenario, world) {
+            sink.log_world(prefix, s, run, 30).map_err(viz)?;
         }
     }
     #[cfg(not(feature = "viz"))]
