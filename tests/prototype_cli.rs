@@ -7,20 +7,10 @@ use rackdrill::analytical;
 use rackdrill::prototype::{self, scenario_run::Fidelity};
 use rackdrill::scenario::{MassModel, Scenario};
 
-/// `run --model both --json`: every analytical metric with both values, the unit and
-/// `rel_diff = (prototype - analytical) / |analytical|`.
-#[test]
-fn both_json_shape() {
+/// Runs the CLI from the crate root, asserts success and parses its JSON output.
+fn run_json(args: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args([
-            "run",
-            "assets/scenarios/tripping_out.toml",
-            "--model",
-            "both",
-            "--json",
-            "--duration",
-            "20",
-        ])
+        .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
@@ -29,7 +19,22 @@ fn both_json_shape() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// `run --model both --json`: every analytical metric with both values, the unit and
+/// `rel_diff = (prototype - analytical) / |analytical|`.
+#[test]
+fn both_json_shape() {
+    let j = run_json(&[
+        "run",
+        "assets/scenarios/tripping_out.toml",
+        "--model",
+        "both",
+        "--json",
+        "--duration",
+        "20",
+    ]);
     assert_eq!(j["model"], "both");
     let metrics = j["metrics"].as_object().unwrap();
     for name in [
@@ -87,23 +92,13 @@ fn drilling_steady_rop_and_displacement_match_the_analytical_model() {
 /// m = 25 mm, 20 deg, h_a = 1.
 #[test]
 fn load_reversal_json_reports_the_gear_loads() {
-    let out = Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args([
-            "run",
-            "assets/scenarios/load_reversal.toml",
-            "--model",
-            "prototype",
-            "--json",
-        ])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let j = run_json(&[
+        "run",
+        "assets/scenarios/load_reversal.toml",
+        "--model",
+        "prototype",
+        "--json",
+    ]);
     let m = &j["metrics"];
     for name in [
         "flank_switches",
