@@ -251,10 +251,9 @@ impl OdeSystem for TrippingModel {
     }
 }
 
-/// Record channels of a chain run: the hoisting view (upward positive) and the drilling view
-/// of the bit (downward positive: `bit_displacement` z relative to the top drive from the
-/// unstretched string, `bit_position` from the start, `bit_accel`, `rop`), SI.
-pub const TRIPPING_CHANNELS: &[(&str, &str)] = &[
+/// The hoisting view of a run (upward positive, displacements from the start), SI: the first
+/// channels of the chain's record and of the prototype's (`crate::prototype::step::channels`).
+pub const HOIST_CHANNELS: &[(&str, &str)] = &[
     ("top_drive_position", "m"),
     ("top_drive_velocity", "m/s"),
     ("top_drive_accel", "m/s^2"),
@@ -262,6 +261,12 @@ pub const TRIPPING_CHANNELS: &[(&str, &str)] = &[
     ("bha_velocity", "m/s"),
     ("bha_accel", "m/s^2"),
     ("hook_load", "N"),
+];
+
+/// Record channels of a chain run after [`HOIST_CHANNELS`]: the drive, the energies and the
+/// drilling view of the bit (downward positive: `bit_displacement` z relative to the top drive
+/// from the unstretched string, `bit_position` from the start, `bit_accel`, `rop`), SI.
+const CHAIN_CHANNELS: &[(&str, &str)] = &[
     ("pinion_force", "N"),
     ("kinetic_energy", "J"),
     ("elastic_energy", "J"),
@@ -283,7 +288,7 @@ pub fn simulate(
     let n = model.free_nodes();
     let mut x = model.static_state();
     let y_bha0 = x[n - 1];
-    let mut record = Record::new(TRIPPING_CHANNELS);
+    let mut record = Record::new(&[HOIST_CHANNELS, CHAIN_CHANNELS].concat());
     let mut clock = OutputClock::new(0.0, 1.0 / output_rate);
     let mut dx = vec![0.0; 2 * n];
     let g = model.params.chain.gravity;

@@ -22,6 +22,8 @@ use rapier3d_f64::glamx::DVec3;
 use super::error::PrototypeError;
 use super::gear_drive::GearDrive;
 use super::model::{Drive, Operation, Prototype, Start};
+use crate::analytical::run::DRILLING_CHANNELS;
+use crate::analytical::tripping::HOIST_CHANNELS;
 use crate::record::Record;
 
 /// Mutable stepping state.
@@ -97,25 +99,22 @@ fn reference_position(op: &Operation, t: f64) -> f64 {
     }
 }
 
-/// Channels of the prototype's record, `(name, unit)`: the analytical tripping channels
-/// (upward positive, displacements from the start) and drilling channels (downward positive, as
-/// `crate::analytical::run::DRILLING_CHANNELS`: `bit_displacement` is the bit's displacement
-/// relative to the top drive measured from the unstretched string, `bit_position` its absolute
-/// downward displacement from the unstretched zero configuration, `rop` its downward velocity).
-pub const CHANNELS: [(&str, &str); 18] = [
-    ("top_drive_position", "m"),
-    ("top_drive_velocity", "m/s"),
-    ("top_drive_accel", "m/s^2"),
-    ("bha_position", "m"),
-    ("bha_velocity", "m/s"),
-    ("bha_accel", "m/s^2"),
-    ("hook_load", "N"),
-    ("bit_displacement", "m"),
-    ("bit_velocity", "m/s"),
-    ("bit_accel", "m/s^2"),
-    ("rop", "m/s"),
-    ("bit_position", "m"),
-    ("pinion_force", "N"),
+/// Channels of the prototype's record, `(name, unit)`, in row order: the analytical chain's
+/// hoisting channels ([`HOIST_CHANNELS`], upward positive, displacements from the start), the
+/// drilling channels ([`DRILLING_CHANNELS`], downward positive: `bit_displacement` is the bit's
+/// displacement relative to the top drive measured from the unstretched string, `bit_position`
+/// its absolute downward displacement from the unstretched zero configuration, `rop` its
+/// downward velocity), then the prototype's own ([`RIG_CHANNELS`]).
+pub fn channels() -> impl Iterator<Item = (&'static str, &'static str)> {
+    HOIST_CHANNELS
+        .iter()
+        .chain(DRILLING_CHANNELS)
+        .chain(&RIG_CHANNELS)
+        .copied()
+}
+
+/// The prototype's channels beyond the analytical models' (after [`DRILLING_CHANNELS`]).
+pub const RIG_CHANNELS: [(&str, &str); 5] = [
     ("motor_torque", "N m"),
     ("motor_saturated", "1"),
     ("derrick_deflection", "m"),
@@ -357,11 +356,11 @@ impl Prototype {
         e
     }
 
-    /// The record's channels: [`CHANNELS`], then [`GEAR_CHANNELS`] per pinion with a compliant
+    /// The record's channels: [`channels`], then [`GEAR_CHANNELS`] per pinion with a compliant
     /// coupling.
     fn channels(&self) -> Vec<(String, &'static str)> {
         let mut spec: Vec<(String, &'static str)> =
-            CHANNELS.iter().map(|&(n, u)| (n.to_owned(), u)).collect();
+            channels().map(|(n, u)| (n.to_owned(), u)).collect();
         if self.params.gear.is_some() {
             for k in 1..=self.params.rig.pinions {
                 spec.extend(GEAR_CHANNELS.iter().map(|&(n, u)| (format!("{n}_{k}"), u)));
