@@ -6,9 +6,10 @@ use parry3d_f64::math::{Pose, Rotation, Vector};
 use rackdrill::gear::coupling::step;
 use rackdrill::gear::iso6336::{iso6336_stiffness, measured_mesh_stiffness, static_contact};
 use rackdrill::gear::loads::{contact_ratio_measured, flank_switches, sign_changes};
+use rackdrill::gear::planar_rig::PlanarRig;
 use rackdrill::gear::rig::{Carriage, RigSpec, TestRig};
 use rackdrill::gear::{
-    BodyState, Coupling, GearGeometry, GearMesh, ImpactLaw, MeshLoad, MeshSpring,
+    BodyState, CacheLimits, Coupling, GearGeometry, GearMesh, ImpactLaw, MeshLoad, MeshSpring,
 };
 
 /// Reference contact law: linear (e = 1) with the ISO 6336 single-pair stiffness of the reference
@@ -466,4 +467,118 @@ fn pinions_in_phase_share_the_load_equally() {
     }
     let share = load_sharing_min(&forces, 1e3).unwrap();
     assert!(share > 0.99, "{share}");
+}
+
+/// The pair cache of `tooth_contact` (issue 4's cost) gives the loads of fresh parry queries:
+/// from a loaded mesh at 400 phases of a mesh cycle, pure rolls up to the prototype's refresh
+/// limit (0.5 mm) plus approach changes, through the corner-contact phases. The update of a
+/// flank pair is exact (`GearMesh::evaluate_cached`), the rest are queried again, so the forces
+/// agree to rounding: 1e-9 of the load.
+#[test]
+fn cached_tooth_pairs_load_like_fresh_queries() {
+    let g = GearGeometry::reference();
+    let mesh = tooth_mesh(g, 2.8e9);
+    let rack = BodyState::at_rest(Pose::IDENTITY);
+    let limits = CacheLimits {
+        roll: 0.5e-3,
+        approach: 0.1e-3,
+    };
+    let r = g.pitch_radius();
+    let force = 8e4;
+    let mut worst: f64 = 0.0;
+    let mut corner_phases = 0;
+    for i in 0..400 {
+        let theta = 2.0 * PI / f64::from(g.teeth) * i as f64 / 400.0;
+        let (s, _) = static_contact(&mesh, theta, force);
+        let f0 = pinion_frame(&g, s, theta);
+        let mut cached = MeshLoad::default();
+        let at_rest = |f: Pose| BodyState::at_rest(f);
+        mesh.evaluate_cached(
+            &Pose::IDENTITY,
+            &rack,
+            &f0,
+            &at_rest(f0),
+            limits,
+            &mut cached,
+        );
+        corner_phases += usize::from(cached.pairs_near_mesh().iter().any(|p| !p.flank));
+        for (ds, approach) in [
+            (1e-5, 0.0),
+            (0.0, 1e-5),
+            (2e-4, 0.0),
+            (4.9e-4, 5e-6),
+            (4.9e-4, -5e-6),
+        ] {
+            let (s1, t1) = (s + ds, theta + (ds + approach) / r);
+            let f = pinion_frame(&g, s1, t1);
+            let mut fresh = MeshLoad::default();
+            mesh.evaluate(&Pose::IDENTITY, &rack, &f, &at_rest(f), &mut fresh);
+            mesh.evaluate_cached(&Pose::IDENTITY, &rack, &f, &at_rest(f), limits, &mut cached);
+            assert_eq!(cached.pairs(), fresh.pairs(), "theta {theta}, ds {ds}");
+            worst = worst.max((cached.tangential_force - fresh.tangential_force).abs());
+        }
+    }
+    eprintln!("worst {worst} N; {corner_phases} of 400 phases start with a corner pair");
+    assert!(worst < 1e-9 * force, "{worst} N");
+    // The corner phases were exercised (under 80 kN the contact runs past the tip corners).
+    assert!(corner_phases > 0);
+}
+
+/// The hand-integrated gear subsystem (`PlanarRig`, the prototype's) against the rapier
+/// multibody rig: two pinions on a free carriage driven from rest by a constant torque through
+/// the backlash into contact and on for 0.1 s (four tooth periods, with the impacts of taking
+/// up the backlash). Both are symplectic Euler on the same forces, but rapier's first step
+/// applies no external force to the multibody and its pinion rates then trail by a relative
+/// 1e-5 (measured on a free pinion): O(h) differences, which the impacts amplify. So the check
+/// is on the motion, not on instantaneous impact forces: final travel within 1e-4 (measured
+/// 2.3e-5), final velocity within 5e-3 (measured 1.0e-3, the phase of the mesh vibration).
+/// The pair cache against fresh queries on the same run: 1e-8 m (measured 5.6e-9) and 1e-3 of
+/// the peak force (measured 1.5e-4: the re-queried corner phases carry EPA's tolerance).
+#[test]
+fn planar_rig_reproduces_the_rapier_rig() {
+    let g = GearGeometry::reference();
+    let spec = RigSpec {
+        mesh: tooth_mesh(g, 2.8e9),
+        pinions: 2,
+        spacing_pitches: 13.125,
+        start_travel: 0.0,
+        pinion_mass: 200.0,
+        pinion_inertia: 6.25,
+        carriage: Carriage::Free { mass: 4000.0 },
+        substep: 1e-4,
+    };
+    let limits = CacheLimits {
+        roll: 0.5e-3,
+        approach: 0.1e-3,
+    };
+    let mut rapier = TestRig::new(spec.clone()).unwrap();
+    let mut planar = PlanarRig::new(spec.clone(), &[0.0, 0.0], None).unwrap();
+    let mut cached = PlanarRig::new(spec, &[0.0, 0.0], Some(limits)).unwrap();
+    let torque = 2e4;
+    rapier.torques.fill(torque);
+    planar.torques.fill(torque);
+    cached.torques.fill(torque);
+    let (mut dx, mut df, mut peak): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for _ in 0..1000 {
+        rapier.step().unwrap();
+        planar.step().unwrap();
+        cached.step().unwrap();
+        dx = dx.max((cached.carriage_travel() - planar.carriage_travel()).abs());
+        for (a, b) in cached.loads.iter().zip(&planar.loads) {
+            df = df.max((a.tangential_force - b.tangential_force).abs());
+            peak = peak.max(b.tangential_force.abs());
+        }
+    }
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let (ex, ev) = (
+        rel(planar.carriage_travel(), rapier.carriage_travel()),
+        rel(planar.carriage_velocity(), rapier.carriage_velocity()),
+    );
+    eprintln!(
+        "against rapier: travel {ex:.2e}, velocity {ev:.2e}; cache: {dx} m, {df} N of {peak} N"
+    );
+    assert!(peak > torque / g.pitch_radius());
+    assert!(ex < 1e-4 && ev < 5e-3, "{ex} {ev}");
+    assert!(dx < 1e-8, "{dx} m");
+    assert!(df < 1e-3 * peak, "{df} N");
 }

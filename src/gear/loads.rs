@@ -4,7 +4,7 @@
 use parry3d_f64::math::{Pose, Vector};
 
 use super::geometry::GearGeometry;
-use super::mesh::GearMesh;
+use super::mesh::{GearMesh, PairCache};
 
 /// One tooth pair in contact (world frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,6 +38,8 @@ pub struct MeshLoad {
     pub max_root_stress: f64,
     /// Transmission error along the pitch line (m).
     pub transmission_error: f64,
+    /// The tooth pairs near mesh of the last query (kept by [`Self::clear`]).
+    pub(super) cache: PairCache,
 }
 
 impl MeshLoad {
@@ -58,6 +60,11 @@ impl MeshLoad {
         let stress = lewis_root_stress(&mesh.geometry, mesh.lewis_y, t.normal_force);
         self.max_root_stress = self.max_root_stress.max(stress);
         self.teeth.push(t);
+    }
+
+    /// The tooth pairs near mesh of the last query, in contact or within its margin.
+    pub fn pairs_near_mesh(&self) -> &[super::mesh::ToothPair] {
+        &self.cache.pairs
     }
 
     /// Tooth pairs in contact.

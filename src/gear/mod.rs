@@ -10,6 +10,8 @@
 //! - [`loads`]: per-tooth and per-pinion loads, Lewis root stress, metrics over time series.
 //! - [`iso6336`]: ISO 6336-1 mesh stiffness estimate, and the stiffness measured from the law.
 //! - [`rig`]: a small rapier test rig (pinions on a carriage on a prismatic joint, fixed rack).
+//! - [`planar_rig`]: the same subsystem in its own coordinates, integrated by hand (the
+//!   prototype's), with the tooth pairs cached between queries.
 //!
 //! Equations and parameter sources: `docs/gears.md`.
 
@@ -18,12 +20,13 @@ pub mod geometry;
 pub mod iso6336;
 pub mod loads;
 pub mod mesh;
+pub mod planar_rig;
 pub mod rig;
 
 pub use coupling::{BodyState, Coupling, ImpactLaw, MeshSpring, rigid_travel};
 pub use geometry::GearGeometry;
 pub use loads::{MeshLoad, ToothLoad};
-pub use mesh::{GearMesh, MeshKinematics};
+pub use mesh::{CacheLimits, GearMesh, MeshKinematics, PairCache, ToothPair};
 
 /// Invalid gear input or a gear simulation that went unstable.
 #[derive(Debug, thiserror::Error, PartialEq)]

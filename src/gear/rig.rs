@@ -58,6 +58,28 @@ impl RigSpec {
         let t = self.mesh.geometry.rack_teeth();
         (t.end() - t.start() + 1) as f64 * self.mesh.geometry.pitch()
     }
+
+    /// The rack's extent `[lo, hi]` along X minus the pinion row's, for the first pinion's
+    /// centre, each end short by one pitch plus a tip radius (m): where all pinions mesh fully.
+    pub fn meshing_range(&self) -> [f64; 2] {
+        let g = &self.mesh.geometry;
+        let span = (self.pinions.max(1) - 1) as f64 * self.spacing_pitches * g.pitch();
+        let margin = g.pitch() + g.tip_radius();
+        let half = 0.5 * self.rack_teeth_span();
+        [-half + margin, half - margin - span]
+    }
+
+    /// Pinion k's centre along X from the first pinion (m).
+    pub fn pinion_offset(&self, k: usize) -> f64 {
+        k as f64 * self.spacing_pitches * self.mesh.geometry.pitch()
+    }
+
+    /// Pinion k's turn about `-Z` at the start that centres it in a rack tooth space at its
+    /// offset (rad): `phase(x_k, p) / r`.
+    pub fn alignment_angle(&self, k: usize) -> f64 {
+        let g = &self.mesh.geometry;
+        phase(self.pinion_offset(k), g.pitch()) / g.pitch_radius()
+    }
 }
 
 /// The rig in a rapier world.
@@ -155,8 +177,8 @@ impl TestRig {
         let parent = carriage.unwrap_or(rack);
         let mut pinions = Vec::with_capacity(spec.pinions);
         for k in 0..spec.pinions {
-            let x = k as f64 * spec.spacing_pitches * g.pitch();
-            let angle = angles[k] + phase(x, g.pitch()) / r;
+            let x = spec.pinion_offset(k);
+            let angle = angles[k] + spec.alignment_angle(k);
             let i = spec.pinion_inertia;
             let h = world.insert_body(
                 RigidBodyBuilder::dynamic()
@@ -251,16 +273,6 @@ impl TestRig {
         self.carriage.map_or(0.0, |c| {
             self.world.bodies[c].translation().x - self.spec.start_travel
         })
-    }
-
-    /// The rack's extent `[lo, hi]` along X minus the pinion row's, for the first pinion's
-    /// centre, each end short by one pitch plus a tip radius (m): where all pinions mesh fully.
-    pub fn meshing_range(&self) -> [f64; 2] {
-        let g = &self.spec.mesh.geometry;
-        let span = (self.spec.pinions.max(1) - 1) as f64 * self.spec.spacing_pitches * g.pitch();
-        let margin = g.pitch() + g.tip_radius();
-        let half = 0.5 * self.spec.rack_teeth_span();
-        [-half + margin, half - margin - span]
     }
 
     /// The first pinion's centre along X (m).

@@ -1,7 +1,7 @@
 //! The pinion-rack mesh inside the prototype (issue 4, `docs/gears.md`, "In the prototype"):
-//! the carriage, the pinions and the rack are the gear subsystem ([`TestRig`]: rapier multibody
-//! prismatic and revolute joints, so every compliance in it is the mesh's), stepped at its own
-//! substep `h_m` inside each string substep `h` (multirate).
+//! the carriage, the pinions and the rack are the gear subsystem ([`PlanarRig`]: the carriage
+//! travel and the pinion angles, exact joints, so every compliance in it is the mesh's), stepped
+//! at its own substep `h_m` inside each string substep `h` (multirate).
 //!
 //! Why multirate: the mesh mode, `omega_m^2 = k_max (r^2 / J + N / m_c)` (one pinion's
 //! rotation against its mesh, plus the carriage on all meshes), is about 6000 rad/s for the
@@ -16,8 +16,9 @@
 //! subcycles (the impulse the mesh transmitted, divided by `h`).
 
 use crate::gear::iso6336::static_contact;
-use crate::gear::rig::{Carriage, RigSpec, TestRig, phase};
-use crate::gear::{Coupling, GearMesh, MeshLoad};
+use crate::gear::planar_rig::PlanarRig;
+use crate::gear::rig::{Carriage, RigSpec, phase};
+use crate::gear::{CacheLimits, Coupling, GearMesh, MeshLoad};
 
 use super::error::PrototypeError;
 
@@ -32,6 +33,16 @@ pub const SPACING_PITCHES: f64 = 8.125;
 /// mesh mode's period resolved by 12 subcycles (at 1.0 the validation rows degraded: measured,
 /// `docs/gears.md`).
 pub const MESH_OMEGA_H: f64 = 0.5;
+
+/// When `tooth_contact` queries its tooth pairs again (`docs/gears.md`, "Cost in the
+/// prototype"): after half a millimetre of roll, 1/148 of the base pitch (a pair leaving at a
+/// tooth tip is unloaded at most that late: at most 0.9 % on the two-pair time share), or a
+/// tenth of a millimetre of flank approach, a fifth of the normal backlash (a flank change
+/// queries about five times on its way through the backlash).
+pub const PAIR_CACHE: CacheLimits = CacheLimits {
+    roll: 0.5e-3,
+    approach: 0.1e-3,
+};
 
 /// The gear of a compliant coupling.
 #[derive(Debug, Clone)]
@@ -93,7 +104,7 @@ impl GearParams {
 
 /// The gear subsystem of a running prototype.
 pub(crate) struct GearDrive {
-    rig: TestRig,
+    rig: PlanarRig,
     subcycles: usize,
     /// Mean mesh force on each pinion along the rack over the last substep (N, up positive).
     pub mean_force: Vec<f64>,
@@ -135,7 +146,7 @@ impl GearDrive {
             start_travel: 0.0,
         };
         // Start at the end of the meshing range the carriage moves away from, a whole pitch.
-        let [lo, hi] = TestRig::new(spec.clone())?.meshing_range();
+        let [lo, hi] = spec.meshing_range();
         if hi <= lo {
             return Err(PrototypeError::Parameter {
                 name: "gear.rack_length",
@@ -157,7 +168,7 @@ impl GearDrive {
                 *a = preloaded_angle(&p.mesh, force, x);
             }
         }
-        let rig = TestRig::with_angles(spec, &angles)?;
+        let rig = PlanarRig::new(spec, &angles, Some(PAIR_CACHE))?;
         Ok(Self {
             rig,
             subcycles,
@@ -176,7 +187,7 @@ impl GearDrive {
         self.rig.carriage_force = force;
         self.rig.torques.copy_from_slice(torques);
         self.mean_force.fill(0.0);
-        let [lo, hi] = self.rig.meshing_range();
+        let [lo, hi] = self.rig.spec.meshing_range();
         for _ in 0..self.subcycles {
             let x = self.rig.first_pinion_x();
             if x < lo || x > hi {

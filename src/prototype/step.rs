@@ -277,18 +277,20 @@ impl Prototype {
                 rb.add_force(DVec3::new(0.0, 0.0, st.f[i]), false);
             }
         }
+        if let Some(gear) = &self.gear {
+            // The carriage where the gear subsystem puts it at t + h, on the rack moved on by
+            // its current velocity (error h^2 a_rack per step, not accumulated): the kinematic
+            // body's velocity takes it there in the step. Setting its velocity, not its pose,
+            // spares rapier's pose-change handling (measured: a third of the gear's cost).
+            let travel = gear.carriage().0;
+            let rack = &bodies[self.bodies[self.rack].handle];
+            let z_rack = rack.translation().z + h * rack.linvel().z;
+            let z = self.start_z[c] + (z_rack - self.start_z[self.rack]) + travel;
+            let rb = &mut bodies[self.bodies[c].handle];
+            rb.set_linvel(DVec3::new(0.0, 0.0, (z - st.z[c]) / h), false);
+        }
         self.rapier.world.step();
         st.time += h;
-        if let Some(gear) = &self.gear {
-            // The carriage where the gear subsystem put it, on the moving rack.
-            let (travel, rate) = gear.carriage();
-            let rack = &self.rapier.world.bodies[self.bodies[self.rack].handle];
-            let (z_rack, v_rack) = (rack.translation().z, rack.linvel().z);
-            let z = self.start_z[c] + (z_rack - self.start_z[self.rack]) + travel;
-            let rb = &mut self.rapier.world.bodies[self.bodies[c].handle];
-            rb.set_translation(DVec3::new(rb.translation().x, rb.translation().y, z), false);
-            rb.set_linvel(DVec3::new(0.0, 0.0, v_rack + rate), false);
-        }
         let bodies = &self.rapier.world.bodies;
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &bodies[b.handle];
