@@ -157,30 +157,41 @@ pub fn parse_survey_csv(
     };
     let n_cols = cols.md.max(cols.inc).max(cols.azi) + 1;
 
-    let mut stations: Vec<SurveyStation> = Vec::new();
-    let mut fields: Vec<&str> = Vec::with_capacity(n_cols);
+    // One station per remaining line at most: reserve once (a 10,000-station survey would
+    // otherwise regrow the vector 14 times).
+    let mut stations: Vec<SurveyStation> = Vec::with_capacity(text.lines().count());
+    // Only the three used columns are kept (trimmed, parsed); the rest are counted.
+    let wanted = [cols.md, cols.inc, cols.azi];
     for (line, row) in rows {
-        fields.clear();
-        fields.extend(row.split(',').map(str::trim));
-        if fields.len() < n_cols {
+        let mut picked = [""; 3];
+        let mut count = 0;
+        for (i, field) in row.split(',').enumerate() {
+            for (slot, &w) in picked.iter_mut().zip(&wanted) {
+                if w == i {
+                    *slot = field.trim();
+                }
+            }
+            count = i + 1;
+        }
+        if count < n_cols {
             return Err(err(
                 line,
-                format!("{} columns, the header needs {n_cols}", fields.len()),
+                format!("{count} columns, the header needs {n_cols}"),
             ));
         }
-        let num = |idx: usize, name: &str| -> Result<f64, WellError> {
-            let v: f64 = fields[idx]
+        let num = |field: &str, name: &str| -> Result<f64, WellError> {
+            let v: f64 = field
                 .parse()
-                .map_err(|_| err(line, format!("{name} `{}` is not a number", fields[idx])))?;
+                .map_err(|_| err(line, format!("{name} `{field}` is not a number")))?;
             if v.is_finite() {
                 Ok(v)
             } else {
                 Err(err(line, format!("{name} is not finite")))
             }
         };
-        let md = num(cols.md, "md")? * unit.metres();
-        let inc = num(cols.inc, "inc")?;
-        let azi = num(cols.azi, "azi")?;
+        let md = num(picked[0], "md")? * unit.metres();
+        let inc = num(picked[1], "inc")?;
+        let azi = num(picked[2], "azi")?;
         if !(0.0..=180.0).contains(&inc) {
             return Err(err(line, format!("inc {inc} deg is outside 0 to 180 deg")));
         }
