@@ -4,6 +4,7 @@
 
 use rackdrill::prototype::lumped_chain::fundamental_mode;
 use rackdrill::prototype::model::{Drive, Operation, Prototype, PrototypeParams, Start};
+use rackdrill::prototype::torsion::TorsionParams;
 use rackdrill::prototype::urdf_gen::{RigParams, StringParams};
 
 fn released_string(n: usize) -> PrototypeParams {
@@ -18,6 +19,7 @@ fn released_string(n: usize) -> PrototypeParams {
         substep: None,
         start: Start::Unstretched,
         gear: None,
+        torsion: TorsionParams::default(),
     }
 }
 

@@ -94,224 +94,224 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1680"/>
-      <inertia ixx="350002.9319108" ixy="0" ixz="0" iyy="350002.9319108" iyz="0" izz="5.8638216000000005"/>
+      <inertia ixx="350002.9319108" ixy="0" ixz="0" iyy="350002.9319108" iyz="0" izz="4.6643820864198045"/>
     </inertial>
   </link>
   <link name="pipe_node_1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_2">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_3">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_4">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_5">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_6">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_7">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_8">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_9">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_10">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_11">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_12">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_13">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_14">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_15">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_16">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_17">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_18">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_19">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_20">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_21">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_22">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_23">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_24">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_25">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_26">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_27">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_28">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_29">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3360"/>
-      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="11.727643200000001"/>
+      <inertia ixx="2800005.8638216" ixy="0" ixz="0" iyy="2800005.8638216" iyz="0" izz="9.328764172839609"/>
     </inertial>
   </link>
   <link name="pipe_node_30">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1680"/>
-      <inertia ixx="350002.9319108" ixy="0" ixz="0" iyy="350002.9319108" iyz="0" izz="5.8638216000000005"/>
+      <inertia ixx="350002.9319108" ixy="0" ixz="0" iyy="350002.9319108" iyz="0" izz="4.6643820864198045"/>
     </inertial>
   </link>
   <link name="bha">
     <inertial>
       <origin xyz="0 0 -100" rpy="0 0 0"/>
       <mass value="20000"/>
-      <inertia ixx="66666718.27946667" ixy="0" ixz="0" iyy="66666718.27946667" iyz="0" izz="103.2256"/>
+      <inertia ixx="66666749.61775162" ixy="0" ixz="0" iyy="66666749.61775162" iyz="0" izz="165.90216991289287"/>
     </inertial>
   </link>
   <joint name="derrick_base" type="fixed">

@@ -6,6 +6,7 @@
 //! - [`model`]: URDF + parameters -> rapier world and force elements.
 //! - [`scenario_run`]: a [`crate::scenario::Scenario`] -> parameters, [`build`], [`run`].
 //! - [`step`]: substeps with the force elements and the drive, the record.
+//! - [`torsion`]: the string's torsional degrees of freedom and `GJ/dl` elements.
 //! - [`urdf_gen`]: rig and drillstring parameters -> URDF.
 //! - [`urdf_loader`]: URDF text -> validated kinematic tree -> rapier bodies and joints.
 
@@ -15,6 +16,7 @@ pub mod lumped_chain;
 pub mod model;
 pub mod scenario_run;
 pub mod step;
+pub mod torsion;
 pub mod urdf_gen;
 pub mod urdf_loader;
 

@@ -7,7 +7,8 @@
 //! (000 Table 1, `F_b = rho_mud g V_pipe`); linear viscous drag `-c v` per node (000 2.2,
 //! `C_p`, `C_b`, lumped `c' dl` per node); axial spring-dampers between bodies
 //! (`T = k e + c edot`, `k_e = E A / dl`); URDF `<dynamics damping>` on prismatic joints; the
-//! pinion force of the motors on the carriage and its reaction on the rack.
+//! pinion force of the motors on the carriage and its reaction on the rack. The pipe nodes below
+//! the top also turn about z, with torsional elements `GJ/dl` between them ([`super::torsion`]).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -17,6 +18,7 @@ use rapier3d_f64::prelude::*;
 use super::error::PrototypeError;
 use super::gear_drive::{GearDrive, GearParams};
 use super::step::StepState;
+use super::torsion::{Torsion, TorsionParams, element_torsional_damping};
 use super::urdf_gen::{DerrickParams, RigParams, StringParams, TopJoint, names, rig_urdf};
 use super::urdf_loader::{JointRealisation, MimicMode, RapierModel, build_rapier, parse_str};
 
@@ -137,6 +139,8 @@ pub struct PrototypeParams {
     /// Compliant pinion-rack coupling (`mesh_spring` or `tooth_contact`); `None`: rigid (the
     /// URDF mimic). Needs the motor drive.
     pub gear: Option<GearParams>,
+    /// Top-drive rotation and bit torque (default: none, the string does not turn).
+    pub torsion: TorsionParams,
 }
 
 /// Initial state of the string (the rig starts at its zero configuration, at rest).
@@ -206,6 +210,8 @@ pub struct Prototype {
     /// The gear subsystem of a compliant coupling, built at the first substep (it starts
     /// preloaded by the forces of that instant).
     pub(crate) gear: Option<GearDrive>,
+    /// The string's torsion.
+    pub(crate) torsion: Torsion,
 }
 
 /// Substep from the highest natural frequency of the lumped chain. Its highest mode (neighbours
@@ -213,12 +219,20 @@ pub struct Prototype {
 /// `beta = 4 c_e/m_e`. Symplectic Euler (rapier's integrator) on it is stable for
 /// `(omega h)^2 + 2 beta h < 4` (the Jury conditions of `l^2 - (2 - beta h - omega^2 h^2) l
 /// + 1 - beta h`); `h = min(1 ms, 1/omega_max, 1/beta)` keeps it below 3, and the fundamental's
-/// phase error `(omega_1 h)^2/24` below 1e-6 for the reference string.
+/// phase error `(omega_1 h)^2/24` below 1e-6 for the reference string. The torsional chain has
+/// the same form with `omega_t,max = 2 sqrt(k_t/J_e)` and `beta_t = 4 c_t/J_e`; for steel
+/// (`sqrt(G/rho)` = 3184 m/s against the axial `sqrt(EA/w)` = 4580 m/s) it is the slower one and
+/// never sets `h`, but it is in the minimum for any other data.
 pub fn substep_for(string: &StringParams, element_damping: f64) -> f64 {
     let me = string.linear_mass * string.element_length();
     let omega_max = 2.0 * (string.element_stiffness() / me).sqrt();
     let beta = 4.0 * element_damping / me;
-    (1.0 / omega_max).min(1.0 / beta).min(1e-3)
+    let je = string.element_polar_inertia();
+    let omega_t_max = 2.0 * (string.element_torsional_stiffness() / je).sqrt();
+    let beta_t = 4.0 * element_torsional_damping(string, element_damping) / je;
+    [omega_max, beta, omega_t_max, beta_t]
+        .into_iter()
+        .fold(1e-3, |h, rate| h.min(1.0 / rate))
 }
 
 fn positive(name: &'static str, value: f64) -> Result<(), PrototypeError> {
@@ -330,6 +344,18 @@ impl PrototypeParams {
         }
         if let Some(h) = self.substep {
             positive("substep", h)?;
+        }
+        for (name, v) in [
+            ("torsion.top_drive_speed", self.torsion.top_drive_speed),
+            ("torsion.bit_torque", self.torsion.bit_torque),
+        ] {
+            if !v.is_finite() {
+                return Err(PrototypeError::Parameter {
+                    name,
+                    value: v,
+                    reason: "must be finite",
+                });
+            }
         }
         Ok(())
     }
@@ -564,6 +590,13 @@ impl Prototype {
             rapier.world.bodies[bodies[carriage].handle]
                 .set_body_type(RigidBodyType::KinematicVelocityBased, true);
         }
+        let torsion = Torsion::new(
+            &mut rapier.world.bodies,
+            node_body[1..].iter().map(|&b| bodies[b].handle).collect(),
+            s,
+            params.element_damping,
+            params.torsion,
+        );
         let pipe_top_mass = s.node_mass(0);
         let state = StepState::new(bodies.len());
         let start_z = bodies
@@ -586,12 +619,25 @@ impl Prototype {
             state,
             start_z,
             gear: None,
+            torsion,
         })
     }
 
     /// Number of rapier bodies in the model.
     pub fn body_count(&self) -> usize {
         self.rapier.world.bodies.len()
+    }
+
+    /// Twists the string at rest: pipe nodes 1..n turned to `angles` (rad, about +z), the top
+    /// drive at 0. An initial condition, before the first step.
+    pub fn set_twist(&mut self, angles: &[f64]) -> Result<(), PrototypeError> {
+        self.torsion
+            .set_angles(&mut self.rapier.world.bodies, angles)
+    }
+
+    /// Total twist of the string now, top-drive angle minus bit angle (rad).
+    pub fn twist(&self) -> f64 {
+        self.torsion.twist()
     }
 }
 
@@ -642,6 +688,7 @@ impl PrototypeParams {
             substep: None,
             start: Start::StaticEquilibrium,
             gear: None,
+            torsion: TorsionParams::default(),
         }
     }
 }

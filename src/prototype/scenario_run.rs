@@ -15,6 +15,7 @@
 use super::error::PrototypeError;
 use super::gear_drive::GearParams;
 use super::model::{Drive, MotorParams, MudParams, Operation, Prototype, PrototypeParams, Start};
+use super::torsion::TorsionParams;
 use super::urdf_gen::{DerrickParams, RigParams, StringParams, TopJoint};
 use crate::analytical::derrick::DerrickParams as DerrickSdof;
 use crate::gear::GearMesh;
@@ -138,6 +139,7 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
         pipe_od: d.pipe_od,
         pipe_id: d.pipe_id,
         elastic_modulus: d.elastic_modulus,
+        shear_modulus: d.shear_modulus,
         density: d.density,
         linear_mass: d.linear_mass,
         length: d.length,
@@ -177,6 +179,8 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
         substep: Some(s.simulation.time_step.map_or(substep, |h| h.min(substep))),
         start: Start::StaticEquilibrium,
         gear,
+        // The scenarios do not rotate the string (`docs/prototype.md`, "Torsion").
+        torsion: TorsionParams::default(),
     })
 }
 

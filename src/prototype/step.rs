@@ -3,7 +3,7 @@
 //! One rapier step is one substep `h` (`num_solver_iterations = 1`), so every force element is
 //! re-evaluated each substep. Rapier integrates symplectic Euler: `v += h F/m`, then
 //! `z += h v`. The order in a substep: read z, v; evaluate the force elements (model.rs) and the
-//! drive; apply; step; check the state.
+//! drive; apply, with the torsional elements (`torsion.rs`); step; check the state.
 //!
 //! Drive (`docs/prototype.md`):
 //! - prescribed: the carriage is a kinematic body moved by the exact increment of the reference
@@ -65,12 +65,14 @@ impl StepState {
     }
 }
 
-/// Energies of the axial model (J).
+/// Energies of the model (J).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Energy {
-    /// `sum 1/2 m v^2` (reflected inertia included).
+    /// `sum 1/2 m v^2` (reflected inertia included) plus the string's rotation
+    /// `sum 1/2 J w^2`.
     pub kinetic: f64,
-    /// `sum 1/2 k e^2` over the springs.
+    /// `sum 1/2 k e^2` over the springs plus `sum 1/2 k_t (phi_{k-1} - phi_k)^2` over the
+    /// torsional elements.
     pub elastic: f64,
     /// Work done by gravity since the zero configuration, `sum m g (z0 - z)`.
     pub gravity_work: f64,
@@ -113,13 +115,18 @@ pub fn channels() -> impl Iterator<Item = (&'static str, &'static str)> {
         .copied()
 }
 
-/// The prototype's channels beyond the analytical models' (after [`DRILLING_CHANNELS`]).
-pub const RIG_CHANNELS: [(&str, &str); 5] = [
+/// The prototype's channels beyond the analytical models' (after [`DRILLING_CHANNELS`]); the
+/// last three are the torsion's: the twist (top-drive angle minus bit angle), the bit's angular
+/// velocity and the torque the top drive exerts on the string (`torsion.rs`).
+pub const RIG_CHANNELS: [(&str, &str); 8] = [
     ("motor_torque", "N m"),
     ("motor_saturated", "1"),
     ("derrick_deflection", "m"),
     ("pipe_top_tension", "N"),
     ("mesh_force_per_pinion", "N"),
+    ("string_twist", "rad"),
+    ("bit_rotation_speed", "rad/s"),
+    ("top_drive_torque", "N m"),
 ];
 
 /// Per-pinion channels of a compliant coupling, `{name}_{k}` for pinion k = 1..N: the mean
@@ -277,6 +284,7 @@ impl Prototype {
                 rb.add_force(DVec3::new(0.0, 0.0, st.f[i]), false);
             }
         }
+        self.torsion.apply(bodies, t);
         self.rapier.world.step();
         st.time += h;
         if let Some(gear) = &self.gear {
@@ -290,6 +298,7 @@ impl Prototype {
             rb.set_linvel(DVec3::new(0.0, 0.0, v_rack + rate), false);
         }
         let bodies = &self.rapier.world.bodies;
+        self.torsion.update(bodies, st.time, h)?;
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &bodies[b.handle];
             let (z, v) = (rb.translation().z, rb.linvel().z);
@@ -353,6 +362,9 @@ impl Prototype {
             let z = |i: usize| bodies[self.bodies[i].handle].translation().z;
             e.elastic += 0.5 * s.stiffness * ((z(s.parent) - z(s.child)) - s.rest).powi(2);
         }
+        let (kinetic, elastic) = self.torsion.energy(bodies);
+        e.kinetic += kinetic;
+        e.elastic += elastic;
         e
     }
 
@@ -410,6 +422,9 @@ impl Prototype {
                     let driven = &g.mean_force[..self.engaged() as usize];
                     driven.iter().sum::<f64>() / driven.len() as f64
                 }),
+            self.torsion.twist(),
+            self.torsion.bit_rate(),
+            self.torsion.top_torque,
         ]);
         if self.params.gear.is_some() {
             // Zeros at t = 0, before the gear subsystem's first substep.

@@ -11,7 +11,9 @@
 //! `m_e = w dl`), the lumped mass model of the analytical n-element chain, so node 0 carries
 //! `m_e/2 + m_top`, nodes 1..n-1 carry `m_e`, node n carries `m_e/2` and the BHA is its own link.
 //! Compliance (EA/dl, GJ/dl, damping), gear geometry and fluid are not URDF: they are scenario
-//! parameters applied as force elements.
+//! parameters applied as force elements. The links' `izz` is the polar inertia the torsion of
+//! the string uses (`docs/urdf.md`): `rho J_p l_k` for a pipe node of lumped length `l_k`, the
+//! hollow cylinder of the BHA's mass, length and OD for the BHA.
 
 use urdf_rs::{
     Axis, Inertia, Inertial, Joint, JointLimit, JointType, Link, LinkName, Mass, Mimic, Pose,
@@ -77,6 +79,8 @@ pub struct StringParams {
     pub pipe_id: f64,
     /// Young's modulus (Pa).
     pub elastic_modulus: f64,
+    /// Shear modulus G (Pa), the scenario's `drillstring.shear_modulus`.
+    pub shear_modulus: f64,
     /// Steel density (kg/m^3).
     pub density: f64,
     /// Mass per metre with tool joints w (kg/m).
@@ -111,6 +115,32 @@ impl StringParams {
     /// Element axial stiffness `k_e = E A / dl` (N/m).
     pub fn element_stiffness(&self) -> f64 {
         self.elastic_modulus * self.area() / self.element_length()
+    }
+
+    /// Polar moment of area of the pipe body `J_p = pi/32 (OD^4 - ID^4)` (m^4).
+    pub fn polar_moment(&self) -> f64 {
+        std::f64::consts::PI / 32.0 * (self.pipe_od.powi(4) - self.pipe_id.powi(4))
+    }
+
+    /// Element torsional stiffness `k_t = G J_p / dl` (N m/rad): Saint-Venant torsion of a
+    /// circular tube (uniform shear flow, plane sections stay plane).
+    pub fn element_torsional_stiffness(&self) -> f64 {
+        self.shear_modulus * self.polar_moment() / self.element_length()
+    }
+
+    /// Polar inertia of the pipe body per element `J_e = rho J_p dl` (kg m^2). The tool joints
+    /// count in the axial mass `w` but not here: the torsional wave speed is then the pipe's
+    /// `c_t = sqrt(G / rho)` (the usual drillstring torsion model, `docs/prototype.md`).
+    pub fn element_polar_inertia(&self) -> f64 {
+        self.density * self.polar_moment() * self.element_length()
+    }
+
+    /// Inner diameter of the BHA as a hollow steel cylinder of its mass, length and OD,
+    /// `ID^2 = OD^2 - 4 m_b / (pi rho L_b)` (m); the scenario has no BHA ID, and its validation
+    /// already requires that the BHA's steel fits in its OD.
+    pub fn bha_id(&self) -> f64 {
+        let steel = 4.0 * self.bha_mass / (std::f64::consts::PI * self.density * self.bha_length);
+        (self.bha_od.powi(2) - steel).max(0.0).sqrt()
     }
 
     /// Lumped pipe mass of node k (0..=n) (kg): `m_e/2` per adjacent element, `m_e = w dl`,
@@ -221,6 +251,12 @@ impl StringParams {
             "must be positive",
         )?;
         check(
+            "drillstring.shear_modulus",
+            self.shear_modulus,
+            self.shear_modulus > 0.0,
+            "must be positive",
+        )?;
+        check(
             "drillstring.density",
             self.density,
             self.density > 0.0,
@@ -255,6 +291,13 @@ impl StringParams {
             self.bha_od,
             self.bha_od > 0.0,
             "must be positive",
+        )?;
+        check(
+            "drillstring.bha_mass",
+            self.bha_mass,
+            4.0 * self.bha_mass / (std::f64::consts::PI * self.density * self.bha_length)
+                <= self.bha_od.powi(2),
+            "the BHA's steel does not fit in its OD over its length",
         )?;
         check(
             "drillstring.elements",
@@ -520,14 +563,21 @@ pub fn rig_robot(rig: &RigParams, string: &StringParams) -> Result<Robot, Protot
     let n = string.elements;
     // Node k's lumped length, for its inertia: dl/2 at the ends, dl inside.
     let lump = |k: usize| if k == 0 || k == n { dl / 2.0 } else { dl };
-    links.push(tube_link(
-        &pipe_node(0),
-        string.node_mass(0),
-        xyz(0.0, 0.0, 0.0),
-        string.pipe_od,
-        string.pipe_id,
-        lump(0),
-    ));
+    // Node k: a tube of its lumped mass, with the pipe body's polar inertia `rho J_p l_k` as izz
+    // (the tool joints' mass is axial mass only, `StringParams::element_polar_inertia`).
+    let node = |k: usize| {
+        let mut l = tube_link(
+            &pipe_node(k),
+            string.node_mass(k),
+            xyz(0.0, 0.0, 0.0),
+            string.pipe_od,
+            string.pipe_id,
+            lump(k),
+        );
+        l.inertial.inertia.izz = string.element_polar_inertia() * lump(k) / dl;
+        l
+    };
+    links.push(node(0));
     joints.push(match string.top_connection {
         TopJoint::Rigid => joint(
             PIPE_TOP,
@@ -550,14 +600,7 @@ pub fn rig_robot(rig: &RigParams, string: &StringParams) -> Result<Robot, Protot
         },
     });
     for k in 1..=n {
-        links.push(tube_link(
-            &pipe_node(k),
-            string.node_mass(k),
-            xyz(0.0, 0.0, 0.0),
-            string.pipe_od,
-            string.pipe_id,
-            lump(k),
-        ));
+        links.push(node(k));
         joints.push(Joint {
             // Non-binding: an element can neither pass through its neighbour nor double in length.
             limit: limits(-dl, dl),
@@ -576,7 +619,7 @@ pub fn rig_robot(rig: &RigParams, string: &StringParams) -> Result<Robot, Protot
         string.bha_mass,
         xyz(0.0, 0.0, -string.bha_length / 2.0),
         string.bha_od,
-        0.0,
+        string.bha_id(),
         string.bha_length,
     ));
     joints.push(joint(
@@ -621,12 +664,14 @@ impl RigParams {
 impl StringParams {
     /// The reference string of `docs/prototype.md` in `elements` elements: 3000 m of 5 in
     /// 19.5 lb/ft drill pipe (OD 0.127 m, ID 0.1086 m, 33.6 kg/m with tool joints, E 207 GPa,
-    /// steel 7850 kg/m^3) and a 20 t BHA (000 Table 1, 15-30 t), rigidly tied to the top drive.
+    /// G 79.6 GPa as the shipped scenarios' `shear_modulus`, steel 7850 kg/m^3) and a 20 t BHA
+    /// (000 Table 1, 15-30 t), rigidly tied to the top drive.
     pub fn reference(elements: usize) -> Self {
         Self {
             pipe_od: 0.127,
             pipe_id: 0.1086,
             elastic_modulus: 207e9,
+            shear_modulus: 7.96e10,
             density: 7850.0,
             linear_mass: 33.6,
             length: 3000.0,
