@@ -5,6 +5,10 @@
 //! Gear cost (issue 4): the same n = 300 case with the reference gear's `mesh_spring` and
 //! `tooth_contact` couplings on its 8 pinions (multirate mesh, `prototype::gear_drive`); the
 //! target is at most twice the rigid case's wall time.
+//!
+//! Torsion cost (issue 3): the same n = 300 rigid case with the top drive turning the string at
+//! 10 rad/s against a 10 kN m bit torque (`prototype::torsion`); the plain cases do not turn the
+//! string and skip its elements.
 
 use std::time::{Duration, Instant};
 
@@ -13,6 +17,7 @@ use rackdrill::gear::iso6336::iso6336_stiffness;
 use rackdrill::gear::{Coupling, GearGeometry, GearMesh, ImpactLaw, MeshSpring};
 use rackdrill::prototype::gear_drive::GearParams;
 use rackdrill::prototype::model::{Prototype, PrototypeParams};
+use rackdrill::prototype::torsion::TorsionParams;
 
 /// The reference gear at a coupling level (`None`: rigid).
 fn gear(coupling: Option<Coupling>) -> Option<GearParams> {
@@ -25,10 +30,21 @@ fn gear(coupling: Option<Coupling>) -> Option<GearParams> {
 
 /// Steps one simulated second of a freshly built, already started (1 s) tripping run.
 fn one_simulated_second(n: usize, coupling: Option<Coupling>, iters: u64) -> Duration {
+    one_simulated_second_turning(n, coupling, TorsionParams::default(), iters)
+}
+
+/// [`one_simulated_second`] with the string's torsion driven by `torsion`.
+fn one_simulated_second_turning(
+    n: usize,
+    coupling: Option<Coupling>,
+    torsion: TorsionParams,
+    iters: u64,
+) -> Duration {
     let mut total = Duration::ZERO;
     for _ in 0..iters {
         let mut params = PrototypeParams::reference_tripping(n);
         params.gear = gear(coupling);
+        params.torsion = torsion;
         let mut p = Prototype::new(params).expect("reference builds");
         let steps = (1.0 / p.substep).round() as usize;
         for _ in 0..steps {
@@ -56,6 +72,18 @@ fn tripping(c: &mut Criterion) {
             1.0 / wall
         );
     }
+    let turning = TorsionParams {
+        top_drive_speed: 10.0,
+        bit_torque: -10_000.0,
+    };
+    g.bench_function("n=300 turning", |b| {
+        b.iter_custom(|iters| one_simulated_second_turning(300, None, turning, iters))
+    });
+    let wall = one_simulated_second_turning(300, None, turning, 3).as_secs_f64() / 3.0;
+    println!(
+        "prototype tripping n = 300, string turning at 10 rad/s: {:.2} simulated s per wall s",
+        1.0 / wall
+    );
     g.finish();
 }
 

@@ -83,6 +83,10 @@ pub(crate) struct Torsion {
     raw: Vec<f64>,
     /// Torque the top drive exerts on the string in the last substep, `M_1` (N m).
     pub top_torque: f64,
+    /// Something turns the string (a top-drive speed, a bit torque or an initial twist). A
+    /// string at rest with no torque on it stays exactly at rest, so its elements are not
+    /// evaluated: the axial-only runs (every shipped scenario) pay nothing for the torsion.
+    active: bool,
 }
 
 impl Torsion {
@@ -121,6 +125,7 @@ impl Torsion {
             rate: vec![0.0; n + 1],
             raw: vec![0.0; n],
             top_torque: 0.0,
+            active: params != TorsionParams::default(),
         }
     }
 
@@ -133,6 +138,9 @@ impl Torsion {
     /// Sets the top drive at `t` and applies the element torques and the bit torque for the
     /// coming substep.
     pub(crate) fn apply(&mut self, bodies: &mut RigidBodySet, t: f64) {
+        if !self.active {
+            return;
+        }
         self.angle[0] = self.params.top_drive_speed * t;
         self.rate[0] = self.params.top_drive_speed;
         let n = self.handles.len();
@@ -159,6 +167,9 @@ impl Torsion {
         time: f64,
         substep: f64,
     ) -> Result<(), PrototypeError> {
+        if !self.active {
+            return Ok(());
+        }
         self.angle[0] = self.params.top_drive_speed * time;
         self.rate[0] = self.params.top_drive_speed;
         for (i, &h) in self.handles.iter().enumerate() {
@@ -203,6 +214,7 @@ impl Torsion {
             self.angle[i + 1] = a;
             self.rate[i + 1] = 0.0;
         }
+        self.active = true;
         Ok(())
     }
 
