@@ -234,3 +234,35 @@ fn released_twist_conserves_energy_over_ten_periods() {
     assert!(kinetic_max > 0.5 * e0);
     assert!(worst <= 0.005 * e0, "energy error {worst} J of {e0} J");
 }
+
+/// Bad torsion input is a parameter error naming the field, never a panic.
+#[test]
+fn bad_torsion_input_is_an_error_naming_the_field() {
+    use rackdrill::prototype::PrototypeError;
+    let name = |r: Result<Prototype, PrototypeError>| match r {
+        Err(PrototypeError::Parameter { name, .. }) => name,
+        Err(e) => panic!("unexpected error {e}"),
+        Ok(_) => panic!("accepted"),
+    };
+    let mut params = bare(4, 20_000.0);
+    params.torsion.top_drive_speed = f64::NAN;
+    assert_eq!(name(Prototype::new(params)), "torsion.top_drive_speed");
+    let mut params = bare(4, 20_000.0);
+    params.torsion.bit_torque = f64::INFINITY;
+    assert_eq!(name(Prototype::new(params)), "torsion.bit_torque");
+    let mut params = bare(4, 20_000.0);
+    params.string.shear_modulus = 0.0;
+    assert_eq!(name(Prototype::new(params)), "drillstring.shear_modulus");
+    // 200 m of solid steel of OD 0.2032 m weighs 50.9 t: 60 t does not fit.
+    assert_eq!(
+        name(Prototype::new(bare(4, 60_000.0))),
+        "drillstring.bha_mass"
+    );
+    let mut p = Prototype::new(bare(4, 20_000.0)).unwrap();
+    for angles in [vec![0.0; 3], vec![0.0, 0.0, f64::NAN, 0.0]] {
+        match p.set_twist(&angles) {
+            Err(PrototypeError::Parameter { name, .. }) => assert_eq!(name, "twist"),
+            other => panic!("{other:?}"),
+        }
+    }
+}
