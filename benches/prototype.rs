@@ -111,16 +111,22 @@ fn gear_cost(c: &mut Criterion) {
     ];
     let mut g = c.benchmark_group("prototype_tripping_n300_gear_one_simulated_second");
     g.sample_size(10);
-    let rigid = one_simulated_second(300, None, 3).as_secs_f64() / 3.0;
     for (name, coupling) in couplings {
         g.bench_function(name, |b| {
             b.iter_custom(|iters| one_simulated_second(300, Some(coupling), iters))
         });
-        let wall = one_simulated_second(300, Some(coupling), 3).as_secs_f64() / 3.0;
+        // The ratio from interleaved runs (rigid, coupled, rigid, ...), median of 7, so that a
+        // change of machine load between two separate measurements does not enter it.
+        let mut ratios: Vec<f64> = (0..7)
+            .map(|_| {
+                let rigid = one_simulated_second(300, None, 1).as_secs_f64();
+                one_simulated_second(300, Some(coupling), 1).as_secs_f64() / rigid
+            })
+            .collect();
+        ratios.sort_by(f64::total_cmp);
         println!(
-            "prototype tripping n = 300, {name}: {:.2} simulated s per wall s, {:.2} x the rigid wall time",
-            1.0 / wall,
-            wall / rigid
+            "prototype tripping n = 300, {name}: {:.2} x the rigid wall time (median of 7 interleaved pairs, range {:.2} to {:.2})",
+            ratios[3], ratios[0], ratios[6]
         );
     }
     g.finish();

@@ -470,10 +470,12 @@ fn pinions_in_phase_share_the_load_equally() {
 }
 
 /// The pair cache of `tooth_contact` (issue 4's cost) gives the loads of fresh parry queries:
-/// from a loaded mesh at 400 phases of a mesh cycle, pure rolls up to the prototype's refresh
-/// limit (0.5 mm) plus approach changes, through the corner-contact phases. The update of a
-/// flank pair is exact (`GearMesh::evaluate_cached`), the rest are queried again, so the forces
-/// agree to rounding: 1e-9 of the load.
+/// from a loaded mesh (80 kN) at 400 phases of a mesh cycle, pure rolls up to the prototype's
+/// refresh limit (0.5 mm) plus approach changes, through the corner-contact phases (asserted to
+/// occur). Between queries the cache follows each pair in closed form (flank on flank, rack
+/// corner in the involute, pinion tip on the rack flank: `GearMesh::evaluate_cached`), where
+/// the fresh query near a corner runs parry's GJK/EPA to its tolerance: 1e-4 of the load
+/// (measured 4.3 N, 1.5 nm of penetration).
 #[test]
 fn cached_tooth_pairs_load_like_fresh_queries() {
     let g = GearGeometry::reference();
@@ -501,7 +503,6 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
             limits,
             &mut cached,
         );
-        corner_phases += usize::from(cached.pairs_near_mesh().iter().any(|p| !p.flank));
         for (ds, approach) in [
             (1e-5, 0.0),
             (0.0, 1e-5),
@@ -515,13 +516,20 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
             mesh.evaluate(&Pose::IDENTITY, &rack, &f, &at_rest(f), &mut fresh);
             mesh.evaluate_cached(&Pose::IDENTITY, &rack, &f, &at_rest(f), limits, &mut cached);
             assert_eq!(cached.pairs(), fresh.pairs(), "theta {theta}, ds {ds}");
+            // A contact at a corner: at the rack tip line or the pinion's tip circle (within
+            // the 20 um of the midpoint convention).
+            let centre = Vector::new(s1, r, 0.0);
+            corner_phases += usize::from(fresh.teeth.iter().any(|t| {
+                (t.point.y - g.addendum_coeff * g.module).abs() < 2e-5
+                    || ((t.point - centre).length() - g.tip_radius()).abs() < 2e-5
+            }));
             worst = worst.max((cached.tangential_force - fresh.tangential_force).abs());
         }
     }
-    eprintln!("worst {worst} N; {corner_phases} of 400 phases start with a corner pair");
-    assert!(worst < 1e-9 * force, "{worst} N");
+    eprintln!("worst {worst} N; {corner_phases} of 2000 states touch at a corner");
+    assert!(worst < 1e-4 * force, "{worst} N");
     // The corner phases were exercised (under 80 kN the contact runs past the tip corners).
-    assert!(corner_phases > 0);
+    assert!(corner_phases > 100);
 }
 
 /// The hand-integrated gear subsystem (`PlanarRig`, the prototype's) against the rapier

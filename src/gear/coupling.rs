@@ -97,7 +97,13 @@ impl ImpactLaw {
             return 0.0;
         }
         let c = step(d, 0.0, 0.0, self.damping_depth, self.max_damping);
-        (self.stiffness * d.powf(self.exponent) + c * d_rate).max(0.0)
+        // The linear law (e = 1, the reference) spares the `powf`, a tenth of the mesh's cost.
+        let elastic = if self.exponent == 1.0 {
+            d
+        } else {
+            d.powf(self.exponent)
+        };
+        (self.stiffness * elastic + c * d_rate).max(0.0)
     }
 
     /// Regularised Coulomb friction on the first body, `-mu F_n tanh(|v_t|/v_s) v_t/|v_t|`, for

@@ -9,12 +9,13 @@
 use std::f64::consts::PI;
 
 use parry3d_f64::math::{Pose, Rotation, Vector};
+use parry3d_f64::query::Contact;
 use parry3d_f64::query::contact::{contact_halfspace_support_map, contact_support_map_support_map};
 use parry3d_f64::shape::{ConvexPolyhedron, HalfSpace, SupportMap};
 
 use super::GearError;
 use super::coupling::{BodyState, Coupling};
-use super::geometry::{GearGeometry, InvoluteTooth};
+use super::geometry::{GearGeometry, InvoluteTooth, involute_fn};
 use super::loads::{MeshLoad, ToothLoad, lewis_form_factor};
 
 /// A pinion-rack mesh: geometry, coupling, and the tooth shapes built once.
@@ -30,6 +31,10 @@ pub struct GearMesh {
     rack_tooth: ConvexPolyhedron,
     /// Teeth examined on each side of the tooth nearest the rack.
     window: i64,
+    /// Polar half-angle of a tooth at the base circle (rad), and `inv` of the pressure angle at
+    /// the tip circle: constants of [`Self::load_pairs`].
+    base_half_angle: f64,
+    tip_involute: f64,
 }
 
 /// Pinion kinematics in the mesh frame.
@@ -47,27 +52,23 @@ pub struct MeshKinematics {
     pub approach_rate: f64,
 }
 
-/// A tooth pair near contact, as the parry queries found it (mesh frame): enough to load it
-/// while the pinion moves a little, because an involute flank on a straight rack flank keeps
-/// its contact normal (the line of action) and its lever arm about the pinion axis (the base
-/// radius) as it rolls.
+/// A tooth pair near contact, as the parry halfspace query against the facing rack flank's
+/// plane found it: [`GearMesh::evaluate_cached`] follows it in closed form while the pinion
+/// moves a little.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ToothPair {
     /// Pinion tooth index (0..z).
     pub pinion_tooth: u32,
     /// Rack tooth index.
     pub rack_tooth: i64,
-    /// Penetration at the query (m); negative: a gap, kept because it is within the margin.
-    pub penetration: f64,
-    /// Normal out of the pinion tooth (mesh frame).
-    pub normal: Vector,
-    /// Contact point in the mid-face plane (mesh frame).
-    pub point: Vector,
-    /// The contact at the query was the pinion's involute flank on the rack's straight flank
-    /// (not a corner of either).
-    pub flank: bool,
     /// The rack tooth's left flank faces the pinion tooth.
     left: bool,
+    /// Depth of the pinion tooth below the plane of that flank at the query (m); negative: a
+    /// gap.
+    pub plane_depth: f64,
+    /// The pinion's deepest point below that plane (mesh frame, mid-face), when it lies on the
+    /// involute.
+    deepest: Option<Vector>,
 }
 
 /// The tooth pairs of one pinion found at one pose, reused until the pinion has moved too far
@@ -80,16 +81,9 @@ pub struct PairCache {
     at: Option<(f64, f64)>,
 }
 
-/// How far a cached flank contact must stay from the corners of either tooth (m) to be
-/// followed without a query: twice the 0.1 mm band in which [`GearMesh::evaluate`] hands the
-/// contact near the rack tip corner to the full GJK query.
-pub const CORNER_CLEARANCE: f64 = 2e-4;
-
 /// When a [`PairCache`] is refreshed: once the pinion has rolled `roll` (m, along the rack)
 /// or its flank approach `r theta - s` has changed by `approach` (m) since the query. The
-/// query keeps the pairs within `approach` plus the normal backlash, so a pair that closes
-/// before the next query is already in the cache; a pair that ends at a tooth tip is unloaded
-/// at most `roll` late.
+/// query keeps every pair that can close before then (`GearMesh::find_pairs`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CacheLimits {
     /// Largest roll along the rack between queries (m).
@@ -116,6 +110,8 @@ impl GearMesh {
             pinion_tooth: geometry.involute_tooth(),
             rack_tooth: geometry.rack_tooth_shape()?,
             window: (reach / dtheta).ceil() as i64,
+            base_half_angle: geometry.tooth_half_angle_at(geometry.base_radius()),
+            tip_involute: involute_fn((geometry.base_radius() / geometry.tip_radius()).acos()),
         })
     }
 
@@ -189,22 +185,21 @@ impl GearMesh {
                 }
             }
             Coupling::ToothContact(law) => {
-                let mut pairs = std::mem::take(&mut out.cache);
-                self.find_pairs(mesh_frame, gear_frame, &kin, 0.0, &mut pairs);
-                self.load_pairs(
-                    &law, &pairs, &kin, mesh_frame, gear_frame, rack, pinion, out,
-                );
-                out.cache = pairs;
+                let q = mesh_frame.inv_mul(gear_frame);
+                self.candidates(&kin, &q, 0.0, |j, k, tooth, xk, left| {
+                    if let Some((d, n, point)) = self.pair_contact(tooth, xk, left, 0.0) {
+                        let at = (mesh_frame, rack, pinion);
+                        self.load_contact(&law, (j, k), d, n, point, at, out);
+                    }
+                });
             }
         }
     }
 
     /// [`Self::evaluate`] with the tooth pairs of `tooth_contact` taken from the cache in `out`,
     /// queried again only when the pinion has moved beyond `limits` since the last query
-    /// (`docs/gears.md`, "Cost in the prototype"). The penetration of a cached pair follows the
-    /// pinion's motion to first order, `d = d_0 + n . u`, `u` the displacement of the pinion's
-    /// material point at the contact; exact while both flanks stay on their involute and
-    /// straight parts, because then `n` and the lever arm `r_b` do not change.
+    /// (`docs/gears.md`, "Cost in the prototype"); between queries each pair follows the
+    /// pinion exactly ([`Self::load_pairs`]).
     pub fn evaluate_cached(
         &self,
         mesh_frame: &Pose,
@@ -225,8 +220,7 @@ impl GearMesh {
             ds.abs() > limits.roll || (r * da - ds).abs() > limits.approach
         });
         if stale {
-            let margin = limits.approach + self.geometry.normal_backlash();
-            self.find_pairs(mesh_frame, gear_frame, &kin, margin, &mut pairs);
+            self.find_pairs(mesh_frame, gear_frame, &kin, limits, &mut pairs);
         }
         out.clear();
         out.transmission_error = kin.transmission_error;
@@ -238,8 +232,8 @@ impl GearMesh {
 
     /// Contact of a pinion tooth (pose `tooth` in the mesh frame) with rack tooth `k` centred at
     /// `xk`, whose left (`left = true`) or right flank faces it: (penetration, mesh-frame normal
-    /// out of the pinion tooth, mesh-frame contact point in the mid-face plane, whether it is
-    /// involute flank on rack flank); `None` when the gap exceeds `margin` (m).
+    /// out of the pinion tooth, mesh-frame contact point in the mid-face plane); `None` when the
+    /// gap exceeds `margin` (m).
     ///
     /// First the parry halfspace query against the facing flank's plane: the rack tooth lies in
     /// that halfspace, so no penetration of it means no contact (an exact separating axis). If the
@@ -253,30 +247,15 @@ impl GearMesh {
         xk: f64,
         left: bool,
         margin: f64,
-    ) -> Option<(f64, Vector, Vector, bool)> {
+    ) -> Option<(f64, Vector, Vector)> {
         let g = &self.geometry;
-        let (sa, ca) = g.pressure_angle.sin_cos();
-        let side = if left { -1.0 } else { 1.0 };
-        let normal = Vector::new(side * ca, sa, 0.0);
-        let origin =
-            Pose::from_translation(Vector::new(xk + side * 0.5 * g.tooth_thickness(), 0.0, 0.0));
-        let pos12 = origin.inv_mul(tooth);
-        let c = contact_halfspace_support_map(
-            &pos12,
-            &HalfSpace::new(normal),
-            &self.pinion_tooth,
-            margin,
-        )?;
-        if c.dist > margin {
-            return None;
-        }
+        let (normal, c) = self.plane_contact(tooth, xk, left, margin)?;
         let deepest = tooth.transform_point(c.point2);
         let (y_root, y_tip) = (-g.dedendum_coeff * g.module, g.addendum_coeff * g.module);
         if deepest.y > y_root && deepest.y < y_tip - 1e-4 {
             let mut pt = deepest - 0.5 * c.dist * normal;
             pt.z = 0.0;
-            let flank = self.on_involute(c.point2, 1e-9);
-            return Some((-c.dist, -normal, pt, flank));
+            return Some((-c.dist, -normal, pt));
         }
         // Second separating axis, the rack tip line: a tooth wholly above it cannot touch.
         let lowest = tooth.transform_point(
@@ -295,29 +274,61 @@ impl GearMesh {
         }
         let mut pt = 0.5 * (tooth.transform_point(c.point1) + rack_pose.transform_point(c.point2));
         pt.z = 0.0;
-        Some((-c.dist, tooth.rotation * c.normal1, pt, false))
+        Some((-c.dist, tooth.rotation * c.normal1, pt))
     }
 
-    /// Every tooth pair near mesh whose gap is at most `margin` (m), into `cache`, with the pose
-    /// of the query.
-    fn find_pairs(
+    /// The parry halfspace query of a pinion tooth (pose `tooth`, mesh frame) against the plane
+    /// of rack tooth `xk`'s flank facing it: the plane's normal (out of the rack, mesh frame)
+    /// and the contact (`point2`, the tooth's deepest point, in the tooth's frame); `None` when
+    /// the gap exceeds `margin` (m).
+    fn plane_contact(
         &self,
-        mesh_frame: &Pose,
-        gear_frame: &Pose,
-        kin: &MeshKinematics,
+        tooth: &Pose,
+        xk: f64,
+        left: bool,
         margin: f64,
-        cache: &mut PairCache,
+    ) -> Option<(Vector, Contact)> {
+        let (normal, origin) = self.flank_plane(xk, left);
+        let pos12 = Pose::from_translation(origin).inv_mul(tooth);
+        let c = contact_halfspace_support_map(
+            &pos12,
+            &HalfSpace::new(normal),
+            &self.pinion_tooth,
+            margin,
+        )?;
+        (c.dist <= margin).then_some((normal, c))
+    }
+
+    /// The plane of rack tooth `xk`'s left or right flank: its normal out of the tooth and its
+    /// point on the pitch line (mesh frame).
+    fn flank_plane(&self, xk: f64, left: bool) -> (Vector, Vector) {
+        let g = &self.geometry;
+        let (sa, ca) = g.pressure_angle.sin_cos();
+        let side = if left { -1.0 } else { 1.0 };
+        (
+            Vector::new(side * ca, sa, 0.0),
+            Vector::new(xk + side * 0.5 * g.tooth_thickness(), 0.0, 0.0),
+        )
+    }
+
+    /// The tooth pairs near mesh: `each(j, k, tooth, xk, left)` for pinion tooth `j` (pose
+    /// `tooth` in the mesh frame) against rack tooth `k` centred at `xk`, whose left flank faces
+    /// it when `left`. The teeth within the angular window whose lowest point comes within
+    /// `margin` of the rack tip line, each against the two rack teeth either side of its
+    /// centreline; `q` is the pinion's gear frame in the mesh frame.
+    fn candidates(
+        &self,
+        kin: &MeshKinematics,
+        q: &Pose,
+        margin: f64,
+        mut each: impl FnMut(i64, i64, &Pose, f64, bool),
     ) {
         let g = &self.geometry;
-        let z = i64::from(g.teeth);
-        let dtheta = 2.0 * PI / z as f64;
+        let dtheta = 2.0 * PI / f64::from(g.teeth);
         let (r, p) = (g.pitch_radius(), g.pitch());
         let rack_tip = g.addendum_coeff * g.module;
         let beta_max = g.tooth_half_angle_at(g.base_radius().max(g.root_radius()));
-        let q = mesh_frame.inv_mul(gear_frame);
         let (teeth_first, teeth_last) = (*g.rack_teeth().start(), *g.rack_teeth().end());
-        cache.pairs.clear();
-        cache.at = Some((kin.travel, kin.angle));
         // Tooth j's centreline, seen from the centre, points at -Y rotated by j dtheta - theta
         // about +Z; the tooth nearest the rack has j dtheta ~ theta.
         let j0 = (kin.angle / dtheta).round() as i64;
@@ -329,52 +340,119 @@ impl GearMesh {
             if lowest > rack_tip + margin {
                 continue;
             }
-            let tooth = q * Pose::from_rotation(Rotation::from_rotation_z(j as f64 * dtheta));
+            let tooth = *q * Pose::from_rotation(Rotation::from_rotation_z(j as f64 * dtheta));
             // Pitch-circle point of the tooth centreline, then the rack teeth either side.
             let xc = kin.travel + r * off.sin();
             let k_lo = (xc / p - 0.5).floor() as i64;
             for k in [k_lo, k_lo + 1] {
-                if k < teeth_first || k > teeth_last {
-                    continue;
-                }
-                let xk = g.rack_tooth_x(k);
-                let left = xc < xk;
-                if let Some((d, normal, point, flank)) = self.pair_contact(&tooth, xk, left, margin)
-                {
-                    cache.pairs.push(ToothPair {
-                        pinion_tooth: j.rem_euclid(z) as u32,
-                        rack_tooth: k,
-                        penetration: d,
-                        normal,
-                        point,
-                        flank,
-                        left,
-                    });
+                if (teeth_first..=teeth_last).contains(&k) {
+                    let xk = g.rack_tooth_x(k);
+                    each(j, k, &tooth, xk, xc < xk);
                 }
             }
         }
     }
 
-    /// Whether `p` (pinion tooth frame, or any frame centred on the pinion axis) lies on the
-    /// involute, `tol` (m) inside the base (or root) and tip circles.
-    fn on_involute(&self, p: Vector, tol: f64) -> bool {
+    /// The tooth pairs near mesh that can touch before the cache goes stale, into `cache`, with
+    /// the pose of the query. The gap of a pinion flank to a rack flank's plane is invariant in
+    /// pure roll while the flank's support lies on the involute (`r_b da = cos(a) ds`), and it
+    /// changes by at most the approach change otherwise, so such pairs are kept within
+    /// `limits.approach` of the plane. A pair whose deepest point is a corner can close by the
+    /// displacement of a tooth point, `|ds| + |da| r_a <= 2.1 roll + 1.1 approach` for the
+    /// reference gear's `r_a / r = 1.1`; those are kept within that (bounded with `r_a / r`).
+    fn find_pairs(
+        &self,
+        mesh_frame: &Pose,
+        gear_frame: &Pose,
+        kin: &MeshKinematics,
+        limits: CacheLimits,
+        cache: &mut PairCache,
+    ) {
         let g = &self.geometry;
-        let rho = p.x.hypot(p.y);
-        rho > g.base_radius().max(g.root_radius()) + tol && rho < g.tip_radius() - tol
+        let z = i64::from(g.teeth);
+        let r_start = g.base_radius().max(g.root_radius());
+        let reach = g.tip_radius() / g.pitch_radius();
+        let margin = (1.0 + reach) * limits.roll + reach * limits.approach;
+        cache.pairs.clear();
+        cache.at = Some((kin.travel, kin.angle));
+        let q = mesh_frame.inv_mul(gear_frame);
+        self.candidates(kin, &q, margin, |j, k, tooth, xk, left| {
+            if let Some((_, c)) = self.plane_contact(tooth, xk, left, margin) {
+                let rho = c.point2.x.hypot(c.point2.y);
+                if rho <= r_start + 1e-9 && !self.rack_corner_within(tooth, xk, left, margin) {
+                    // The root corner under the plane, far above the rack tooth: only the rack
+                    // tip corner could reach this flank, and it is angularly out of reach.
+                    return;
+                }
+                let on_involute = rho > r_start + 1e-9 && rho < g.tip_radius() - 1e-9;
+                if on_involute && -c.dist < -limits.approach {
+                    return;
+                }
+                let mut deepest = tooth.transform_point(c.point2);
+                deepest.z = 0.0;
+                cache.pairs.push(ToothPair {
+                    pinion_tooth: j.rem_euclid(z) as u32,
+                    rack_tooth: k,
+                    left,
+                    plane_depth: -c.dist,
+                    deepest: on_involute.then_some(deepest),
+                });
+            }
+        });
     }
 
-    /// Loads the pairs of `cache` at the pinion pose `kin` by the IMPACT law, into `out`. The
-    /// pinion has moved `ds` along the rack and turned `da` about `-Z` since the query.
+    /// Whether rack tooth `xk`'s tip corner on its `left` (or right) flank lies within the
+    /// pinion tooth (pose `tooth`, mesh frame) or within `margin` (m) of it, judged by its
+    /// radius and its polar angle from the tooth centreline (a tooth spans at most
+    /// `beta(r_start)` either side): a bound, not the contact.
+    fn rack_corner_within(&self, tooth: &Pose, xk: f64, left: bool, margin: f64) -> bool {
+        let g = &self.geometry;
+        let (_, origin) = self.flank_plane(xk, left);
+        let side = if left { -1.0 } else { 1.0 };
+        let y_tip = g.addendum_coeff * g.module;
+        let p = origin + Vector::new(-side * g.pressure_angle.tan() * y_tip, y_tip, 0.0);
+        // In the tooth's frame the centreline is -Y.
+        let b = tooth.inverse_transform_point(p);
+        let rho = b.x.hypot(b.y);
+        let r_start = g.base_radius().max(g.root_radius());
+        let off = b.x.atan2(-b.y).abs();
+        rho < g.tip_radius() + margin
+            && rho > r_start - margin
+            && off < g.tooth_half_angle_at(r_start) + margin / r_start
+    }
+
+    /// Involute angle of a point `b` (pinion frame) for the flank side `sigma`:
+    /// `F(b) = phi + sigma inv(acos(r_b/|b|))`, `phi` its polar angle, `inv(a) = tan a - a`
+    /// ([`involute_fn`]). `F` is constant on a flank, `gamma = phi_c + sigma beta(r_b)` for the
+    /// tooth whose centreline is at `phi_c` ([`GearGeometry::tooth_half_angle_at`]); the
+    /// involutes of one base circle are parallel curves, so a point lies
+    /// `-sigma r_b (F(b) - gamma)` deep under the flank, along the flank's normal through it,
+    /// tangent to the base circle.
+    fn involute_angle(&self, b: Vector, sigma: f64) -> f64 {
+        let rb = self.geometry.base_radius();
+        b.y.atan2(b.x) + sigma * involute_fn((rb / b.x.hypot(b.y).max(rb)).acos())
+    }
+
+    /// Loads the pairs of `cache` at the pinion pose `kin` by the IMPACT law, into `out`, each in
+    /// closed form from the geometry (pinion frame `b`, turned by `theta` from the mesh frame;
+    /// `n`, the rack flank's plane normal into the rack; the pinion flank facing it has side
+    /// `sigma` and involute angle `gamma`, [`Self::involute_angle`]):
+    /// - the flank's support point in `n` lies on the line of action, tangent to the base
+    ///   circle at `r_b e_B`, `e_B = n_b` turned by `-sigma 90 deg`:
+    ///   `X_b = r_b e_B + L n_b`, `L = sigma r_b (gamma - phi(e_B))` (for a pair found on the
+    ///   involute, the same point follows from the query's, without trigonometry); its depth
+    ///   under the plane is the contact while it meets the plane on the rack flank, between root
+    ///   and tip lines, and lies on the involute (`r_b < |X_b| < r_a`);
+    /// - where that point has passed the rack's tip line, the rack tip corner `P` in the pinion
+    ///   flank: `d = -sigma r_b (F(P) - gamma)`, along the flank normal through `P`,
+    ///   `sigma cos(a) e_phi + sin(a) e_rho`, `cos(a) = r_b / |P|`;
+    /// - where it has passed the pinion's tip circle, the pinion's tip corner `T` (the
+    ///   involute's end: `F(T) = gamma`, `|T| = r_a`) under the rack flank's plane.
     ///
-    /// A flank pair (involute on straight flank) follows exactly: the involute's support in the
-    /// fixed flank normal `n` grows as `r_b da` and `|rho x n| = r_b` (`rho`, the contact from
-    /// the pinion centre, lies on the line of action, tangent to the base circle), so
-    /// `d = d_0 + n . u`, `u = (ds + da rho_y, -da rho_x)`; the contact point slides along the
-    /// line of action, `x = x_0 + (ds, 0) - n_x ds n`, staying on the rack flank plane. While
-    /// that point stays [`CORNER_CLEARANCE`] clear of the rack tip and root lines and of the
-    /// pinion's base and tip circles this is the contact; otherwise (and for a pair that was at
-    /// a corner at the query) the pair is queried again with parry, unless its gap exceeds the
-    /// largest displacement of a tooth point since, `|ds| + |da| r_a`.
+    /// At each boundary the contact point is the corner, so the regimes join continuously.
+    /// Near the rack root or the pinion's base circle the pair is queried with parry. A pair
+    /// whose gap to the flank's plane at the query exceeds the largest displacement of a tooth
+    /// point since, `|ds| + |da| r_a`, is skipped (the plane separates the teeth).
     #[allow(clippy::too_many_arguments)]
     fn load_pairs(
         &self,
@@ -392,60 +470,144 @@ impl GearMesh {
         };
         let g = &self.geometry;
         let (ds, da) = (kin.travel - s0, wrap(kin.angle - a0, 2.0 * PI));
-        let r = g.pitch_radius();
-        let (c0, c) = (Vector::new(s0, r, 0.0), Vector::new(kin.travel, r, 0.0));
+        let (rb, ra) = (g.base_radius(), g.tip_radius());
+        let r_start = rb.max(g.root_radius());
+        let (c0, c) = (
+            Vector::new(s0, g.pitch_radius(), 0.0),
+            Vector::new(kin.travel, g.pitch_radius(), 0.0),
+        );
         let (y_root, y_tip) = (-g.dedendum_coeff * g.module, g.addendum_coeff * g.module);
+        let to_body = Rotation::from_rotation_z(kin.angle);
+        let to_mesh = to_body.inverse();
         let q = mesh_frame.inv_mul(gear_frame);
         let dtheta = 2.0 * PI / f64::from(g.teeth);
+        let tan_a = g.pressure_angle.tan();
+        let reach = ds.abs() + da.abs() * ra;
         for pair in &cache.pairs {
-            let (n0, rho) = (pair.normal, pair.point - c0);
-            let x = pair.point + Vector::new(ds, 0.0, 0.0) - n0.x * ds * n0;
-            let interior = pair.flank
-                && x.y > y_root + CORNER_CLEARANCE
-                && x.y < y_tip - CORNER_CLEARANCE
-                && self.on_involute(x - c, CORNER_CLEARANCE);
-            let (d, nm, pm) = if interior {
-                let u = Vector::new(ds + da * rho.y, -da * rho.x, 0.0);
-                (pair.penetration + n0.dot(u), n0, x)
-            } else if pair.penetration + ds.abs() + da.abs() * g.tip_radius() <= 0.0 {
-                // No point of the tooth has moved as far as the gap.
+            if pair.plane_depth + reach <= 0.0 {
+                // The flank's plane separates the teeth: no tooth point has moved as far as
+                // the gap.
                 continue;
-            } else {
-                let tooth = q * Pose::from_rotation(Rotation::from_rotation_z(
-                    f64::from(pair.pinion_tooth) * dtheta,
-                ));
-                let xk = g.rack_tooth_x(pair.rack_tooth);
-                match self.pair_contact(&tooth, xk, pair.left, 0.0) {
-                    Some((d, n, p, _)) => (d, n, p),
-                    None => continue,
+            }
+            let (normal, origin) = self.flank_plane(g.rack_tooth_x(pair.rack_tooth), pair.left);
+            let n0 = -normal;
+            // The rack's left flank faces the pinion flank counter-clockwise of its centreline.
+            let sigma = if pair.left { 1.0 } else { -1.0 };
+            let gamma =
+                -0.5 * PI + f64::from(pair.pinion_tooth) * dtheta + sigma * self.base_half_angle;
+            let depth = |x: Vector| n0.dot(x - origin);
+            let (xs, d_flank, roll) = match pair.deepest {
+                // Found on the involute: the support moves along the line of action as
+                // `n . u`, `u = (ds + da rho_y, -da rho_x)`, exact because `|rho x n| = r_b`.
+                Some(p0) => {
+                    let rho = p0 - c0;
+                    let d =
+                        pair.plane_depth + n0.dot(Vector::new(ds + da * rho.y, -da * rho.x, 0.0));
+                    let xs =
+                        p0 + Vector::new(ds, 0.0, 0.0) + (d - pair.plane_depth - n0.x * ds) * n0;
+                    (xs, d, 0.0)
+                }
+                None => {
+                    let nb = to_body * n0;
+                    let e_b = Vector::new(sigma * nb.y, -sigma * nb.x, 0.0);
+                    let roll = sigma * rb * wrap(gamma - e_b.y.atan2(e_b.x), 2.0 * PI);
+                    let xs = c + to_mesh * (rb * e_b + roll * nb);
+                    (xs, depth(xs), roll)
                 }
             };
-            if d <= 0.0 {
+            let rs = (xs - c).length();
+            let xr = xs - d_flank * n0;
+            // The rack tip corner (on the flank plane, at the tip line) in the pinion flank.
+            let rack_corner = || {
+                let side = if pair.left { -1.0 } else { 1.0 };
+                let p = origin + Vector::new(-side * tan_a * y_tip, y_tip, 0.0);
+                let b = to_body * (p - c);
+                let rho = b.length();
+                (rho > r_start && rho < ra).then(|| {
+                    let d = -sigma * rb * wrap(self.involute_angle(b, sigma) - gamma, 2.0 * PI);
+                    let (ca, e_rho) = (rb / rho, b / rho);
+                    let e_phi = Vector::new(-e_rho.y, e_rho.x, 0.0);
+                    let n = to_mesh * (sigma * ca * e_phi + (1.0 - ca * ca).sqrt() * e_rho);
+                    (d, n, p + 0.5 * d * n)
+                })
+            };
+            let followed = if roll < 0.0 || rs <= r_start {
+                // The flank faces the plane nowhere: only the rack corner can reach it.
+                rack_corner()
+            } else if rs < ra {
+                if xr.y >= y_tip {
+                    rack_corner()
+                } else {
+                    (xr.y > y_root).then_some((d_flank, n0, xs - 0.5 * d_flank * n0))
+                }
+            } else if xr.y < y_tip {
+                // The pinion's tip corner, where the involute ends.
+                let phi = gamma - sigma * self.tip_involute;
+                let t = c + to_mesh * Vector::new(ra * phi.cos(), ra * phi.sin(), 0.0);
+                let d = depth(t);
+                let on_rack = t - d * n0;
+                (on_rack.y > y_root && on_rack.y < y_tip).then_some((d, n0, t - 0.5 * d * n0))
+            } else {
+                // Past both tips: apart.
                 continue;
-            }
-            let n = mesh_frame.rotation * nm;
-            let point = mesh_frame.transform_point(pm);
-            let rel = pinion.velocity_at(point) - rack.velocity_at(point);
-            let d_rate = rel.dot(n);
-            let fnorm = law.normal_force(d, d_rate);
-            if fnorm == 0.0 {
-                continue;
-            }
-            let sliding = rel - d_rate * n;
-            let force = -fnorm * n + law.friction_force(fnorm, sliding);
-            out.push(
-                self,
-                ToothLoad {
-                    pinion_tooth: pair.pinion_tooth,
-                    rack_tooth: pair.rack_tooth,
-                    normal_force: fnorm,
-                    force,
-                    point,
-                    penetration: d,
-                },
-                mesh_frame,
-            );
+            };
+            let (d, n, point) = match followed {
+                Some(contact) => contact,
+                None => {
+                    let tooth = q * Pose::from_rotation(Rotation::from_rotation_z(
+                        f64::from(pair.pinion_tooth) * dtheta,
+                    ));
+                    let xk = g.rack_tooth_x(pair.rack_tooth);
+                    match self.pair_contact(&tooth, xk, pair.left, 0.0) {
+                        Some(contact) => contact,
+                        None => continue,
+                    }
+                }
+            };
+            let ids = (i64::from(pair.pinion_tooth), pair.rack_tooth);
+            self.load_contact(law, ids, d, n, point, (mesh_frame, rack, pinion), out);
         }
+    }
+
+    /// Loads one contact of penetration `d` (m), normal `n` out of the pinion tooth and point
+    /// (mesh frame) by the IMPACT law with its friction, and records it in `out`; `ids`: the
+    /// pinion tooth (any integer, taken modulo z) and the rack tooth.
+    #[allow(clippy::too_many_arguments)]
+    fn load_contact(
+        &self,
+        law: &super::coupling::ImpactLaw,
+        ids: (i64, i64),
+        d: f64,
+        n: Vector,
+        point: Vector,
+        (mesh_frame, rack, pinion): (&Pose, &BodyState, &BodyState),
+        out: &mut MeshLoad,
+    ) {
+        if d <= 0.0 {
+            return;
+        }
+        let n = mesh_frame.rotation * n;
+        let point = mesh_frame.transform_point(point);
+        let rel = pinion.velocity_at(point) - rack.velocity_at(point);
+        let d_rate = rel.dot(n);
+        let fnorm = law.normal_force(d, d_rate);
+        if fnorm == 0.0 {
+            return;
+        }
+        let sliding = rel - d_rate * n;
+        let force = -fnorm * n + law.friction_force(fnorm, sliding);
+        out.push(
+            self,
+            ToothLoad {
+                pinion_tooth: ids.0.rem_euclid(i64::from(self.geometry.teeth)) as u32,
+                rack_tooth: ids.1,
+                normal_force: fnorm,
+                force,
+                point,
+                penetration: d,
+            },
+            mesh_frame,
+        );
     }
 }
 

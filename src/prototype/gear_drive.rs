@@ -35,12 +35,13 @@ pub const SPACING_PITCHES: f64 = 8.125;
 pub const MESH_OMEGA_H: f64 = 0.5;
 
 /// When `tooth_contact` queries its tooth pairs again (`docs/gears.md`, "Cost in the
-/// prototype"): after half a millimetre of roll, 1/148 of the base pitch (a pair leaving at a
-/// tooth tip is unloaded at most that late: at most 0.9 % on the two-pair time share), or a
-/// tenth of a millimetre of flank approach, a fifth of the normal backlash (a flank change
-/// queries about five times on its way through the backlash).
+/// prototype"): after 2 mm of roll (a thirty-seventh of the base pitch; between queries every
+/// pair follows in closed form, so the limit bounds only which pairs are kept, not the loads)
+/// or a tenth of a millimetre of flank approach, a fifth of the normal backlash (a flank change
+/// queries about five times on its way through the backlash). Measured at n = 300: roll limits
+/// of 0.5, 1 and 2 mm gave 2.5, 2.2 and 2.0 times the rigid wall time.
 pub const PAIR_CACHE: CacheLimits = CacheLimits {
-    roll: 0.5e-3,
+    roll: 2.0e-3,
     approach: 0.1e-3,
 };
 
