@@ -123,18 +123,32 @@ impl GearMesh {
         gear_frame: &Pose,
         pinion: &BodyState,
     ) -> MeshKinematics {
-        let g = &self.geometry;
         let q = mesh_frame.inv_mul(gear_frame);
         let xr = q.rotation * Vector::X;
-        let angle = -xr.y.atan2(xr.x);
-        let travel = q.translation.x;
-        let p = g.pitch();
-        let te = wrap(travel - g.pitch_radius() * angle, p);
         let ex = mesh_frame.rotation * Vector::X;
         let ez = mesh_frame.rotation * Vector::Z;
         let c = gear_frame.translation;
-        let travel_rate = ex.dot(pinion.velocity_at(c) - rack.velocity_at(c));
-        let angle_rate = -ez.dot(pinion.angvel - rack.angvel);
+        self.kinematics_at(
+            q.translation.x,
+            -xr.y.atan2(xr.x),
+            ex.dot(pinion.velocity_at(c) - rack.velocity_at(c)),
+            -ez.dot(pinion.angvel - rack.angvel),
+        )
+    }
+
+    /// The same from the pinion-centre travel along the rack `s` (m), its angle about `-Z`
+    /// (rad, any turn) and their rates: `te = s - r theta` wrapped to a pitch,
+    /// `d = -te cos(a)`, `d' = (r theta' - s') cos(a)`.
+    pub fn kinematics_at(
+        &self,
+        travel: f64,
+        angle: f64,
+        travel_rate: f64,
+        angle_rate: f64,
+    ) -> MeshKinematics {
+        let g = &self.geometry;
+        let angle = wrap(angle, 2.0 * PI);
+        let te = wrap(travel - g.pitch_radius() * angle, g.pitch());
         let ca = g.pressure_angle.cos();
         MeshKinematics {
             travel,
@@ -160,46 +174,56 @@ impl GearMesh {
         out.transmission_error = kin.transmission_error;
         match self.coupling {
             Coupling::Rigid => {}
-            Coupling::MeshSpring(spring) => {
-                let g = &self.geometry;
-                let f = spring.normal_force(kin.approach, kin.approach_rate, g.normal_backlash());
-                if f != 0.0 {
-                    let (sa, ca) = g.pressure_angle.sin_cos();
-                    // Line of action of the drive (+) flank, pushing the pinion +X and away
-                    // from the rack; the coast flank's mirrors X. Both pass the pitch point.
-                    let n = Vector::new(f.signum() * ca, sa, 0.0);
-                    let point = mesh_frame.transform_point(Vector::new(kin.travel, 0.0, 0.0));
-                    let force = mesh_frame.rotation * (f.abs() * n);
-                    out.push(
-                        self,
-                        ToothLoad {
-                            pinion_tooth: 0,
-                            rack_tooth: 0,
-                            normal_force: f.abs(),
-                            force,
-                            point,
-                            penetration: kin.approach.abs() - 0.5 * g.normal_backlash(),
-                        },
-                        mesh_frame,
-                    );
-                }
-            }
+            Coupling::MeshSpring(spring) => self.spring_load(&spring, &kin, mesh_frame, out),
             Coupling::ToothContact(law) => {
                 let q = mesh_frame.inv_mul(gear_frame);
+                let rel = |p: Vector| pinion.velocity_at(p) - rack.velocity_at(p);
                 self.candidates(&kin, &q, 0.0, |j, k, tooth, xk, left| {
                     if let Some((d, n, point)) = self.pair_contact(tooth, xk, left, 0.0) {
-                        let at = (mesh_frame, rack, pinion);
-                        self.load_contact(&law, (j, k), d, n, point, at, out);
+                        self.load_contact(&law, (j, k), d, n, point, mesh_frame, &rel, out);
                     }
                 });
             }
         }
     }
 
+    /// The `mesh_spring` force along the line of action of the loaded flank, at the pitch point.
+    fn spring_load(
+        &self,
+        spring: &super::coupling::MeshSpring,
+        kin: &MeshKinematics,
+        mesh_frame: &Pose,
+        out: &mut MeshLoad,
+    ) {
+        let g = &self.geometry;
+        let f = spring.normal_force(kin.approach, kin.approach_rate, g.normal_backlash());
+        if f != 0.0 {
+            let (sa, ca) = g.pressure_angle.sin_cos();
+            // Line of action of the drive (+) flank, pushing the pinion +X and away from the
+            // rack; the coast flank's mirrors X. Both pass the pitch point.
+            let n = Vector::new(f.signum() * ca, sa, 0.0);
+            let point = mesh_frame.transform_point(Vector::new(kin.travel, 0.0, 0.0));
+            let force = mesh_frame.rotation * (f.abs() * n);
+            out.push(
+                self,
+                ToothLoad {
+                    pinion_tooth: 0,
+                    rack_tooth: 0,
+                    normal_force: f.abs(),
+                    force,
+                    point,
+                    penetration: kin.approach.abs() - 0.5 * g.normal_backlash(),
+                },
+                mesh_frame,
+            );
+        }
+    }
+
     /// [`Self::evaluate`] with the tooth pairs of `tooth_contact` taken from the cache in `out`,
     /// queried again only when the pinion has moved beyond `limits` since the last query
     /// (`docs/gears.md`, "Cost in the prototype"); between queries each pair follows the
-    /// pinion exactly ([`Self::load_pairs`]).
+    /// pinion exactly ([`Self::load_pairs`]). The pinion axis is taken at the pitch radius from
+    /// the rack's pitch line, in the mid-face plane, as in the mesh frame's definition.
     pub fn evaluate_cached(
         &self,
         mesh_frame: &Pose,
@@ -213,6 +237,46 @@ impl GearMesh {
             return self.evaluate(mesh_frame, rack, gear_frame, pinion, out);
         };
         let kin = self.kinematics(mesh_frame, rack, gear_frame, pinion);
+        let rel = |p: Vector| pinion.velocity_at(p) - rack.velocity_at(p);
+        self.cached_loads(&law, &kin, mesh_frame, &rel, limits, out);
+    }
+
+    /// [`Self::evaluate_cached`] in the mesh frame, against a fixed rack, for a pinion at travel
+    /// `s` (m) and angle `theta` (rad, about `-Z`) with their rates: what a rig integrated in
+    /// those coordinates ([`super::planar_rig`]) has, without building poses.
+    pub fn evaluate_planar(
+        &self,
+        (travel, angle): (f64, f64),
+        (travel_rate, angle_rate): (f64, f64),
+        limits: CacheLimits,
+        out: &mut MeshLoad,
+    ) {
+        let kin = self.kinematics_at(travel, angle, travel_rate, angle_rate);
+        out.clear();
+        out.transmission_error = kin.transmission_error;
+        match self.coupling {
+            Coupling::Rigid => {}
+            Coupling::MeshSpring(spring) => self.spring_load(&spring, &kin, &Pose::IDENTITY, out),
+            Coupling::ToothContact(law) => {
+                let c = Vector::new(travel, self.geometry.pitch_radius(), 0.0);
+                let omega = Vector::new(0.0, 0.0, -angle_rate);
+                let rel = |p: Vector| Vector::new(travel_rate, 0.0, 0.0) + omega.cross(p - c);
+                self.cached_loads(&law, &kin, &Pose::IDENTITY, &rel, limits, out);
+            }
+        }
+    }
+
+    /// The cached `tooth_contact` loads at `kin`; `rel(p)`: the pinion's velocity relative to
+    /// the rack at world point `p`.
+    fn cached_loads(
+        &self,
+        law: &super::coupling::ImpactLaw,
+        kin: &MeshKinematics,
+        mesh_frame: &Pose,
+        rel: &dyn Fn(Vector) -> Vector,
+        limits: CacheLimits,
+        out: &mut MeshLoad,
+    ) {
         let r = self.geometry.pitch_radius();
         let mut pairs = std::mem::take(&mut out.cache);
         let stale = pairs.at.is_none_or(|(s0, a0)| {
@@ -220,14 +284,20 @@ impl GearMesh {
             ds.abs() > limits.roll || (r * da - ds).abs() > limits.approach
         });
         if stale {
-            self.find_pairs(mesh_frame, gear_frame, &kin, limits, &mut pairs);
+            self.find_pairs(kin, limits, &mut pairs);
         }
         out.clear();
         out.transmission_error = kin.transmission_error;
-        self.load_pairs(
-            &law, &pairs, &kin, mesh_frame, gear_frame, rack, pinion, out,
-        );
+        self.load_pairs(law, &pairs, kin, mesh_frame, rel, out);
         out.cache = pairs;
+    }
+
+    /// The pinion's gear frame in the mesh frame at `kin`.
+    fn gear_pose(&self, kin: &MeshKinematics) -> Pose {
+        Pose::from_parts(
+            Vector::new(kin.travel, self.geometry.pitch_radius(), 0.0),
+            Rotation::from_rotation_z(-kin.angle),
+        )
     }
 
     /// Contact of a pinion tooth (pose `tooth` in the mesh frame) with rack tooth `k` centred at
@@ -360,14 +430,7 @@ impl GearMesh {
     /// `limits.approach` of the plane. A pair whose deepest point is a corner can close by the
     /// displacement of a tooth point, `|ds| + |da| r_a <= 2.1 roll + 1.1 approach` for the
     /// reference gear's `r_a / r = 1.1`; those are kept within that (bounded with `r_a / r`).
-    fn find_pairs(
-        &self,
-        mesh_frame: &Pose,
-        gear_frame: &Pose,
-        kin: &MeshKinematics,
-        limits: CacheLimits,
-        cache: &mut PairCache,
-    ) {
+    fn find_pairs(&self, kin: &MeshKinematics, limits: CacheLimits, cache: &mut PairCache) {
         let g = &self.geometry;
         let z = i64::from(g.teeth);
         let r_start = g.base_radius().max(g.root_radius());
@@ -375,7 +438,7 @@ impl GearMesh {
         let margin = (1.0 + reach) * limits.roll + reach * limits.approach;
         cache.pairs.clear();
         cache.at = Some((kin.travel, kin.angle));
-        let q = mesh_frame.inv_mul(gear_frame);
+        let q = self.gear_pose(kin);
         self.candidates(kin, &q, margin, |j, k, tooth, xk, left| {
             if let Some((_, c)) = self.plane_contact(tooth, xk, left, margin) {
                 let rho = c.point2.x.hypot(c.point2.y);
@@ -460,9 +523,7 @@ impl GearMesh {
         cache: &PairCache,
         kin: &MeshKinematics,
         mesh_frame: &Pose,
-        gear_frame: &Pose,
-        rack: &BodyState,
-        pinion: &BodyState,
+        rel: &dyn Fn(Vector) -> Vector,
         out: &mut MeshLoad,
     ) {
         let Some((s0, a0)) = cache.at else {
@@ -479,7 +540,6 @@ impl GearMesh {
         let (y_root, y_tip) = (-g.dedendum_coeff * g.module, g.addendum_coeff * g.module);
         let to_body = Rotation::from_rotation_z(kin.angle);
         let to_mesh = to_body.inverse();
-        let q = mesh_frame.inv_mul(gear_frame);
         let dtheta = 2.0 * PI / f64::from(g.teeth);
         let tan_a = g.pressure_angle.tan();
         let reach = ds.abs() + da.abs() * ra;
@@ -554,9 +614,10 @@ impl GearMesh {
             let (d, n, point) = match followed {
                 Some(contact) => contact,
                 None => {
-                    let tooth = q * Pose::from_rotation(Rotation::from_rotation_z(
-                        f64::from(pair.pinion_tooth) * dtheta,
-                    ));
+                    let tooth = self.gear_pose(kin)
+                        * Pose::from_rotation(Rotation::from_rotation_z(
+                            f64::from(pair.pinion_tooth) * dtheta,
+                        ));
                     let xk = g.rack_tooth_x(pair.rack_tooth);
                     match self.pair_contact(&tooth, xk, pair.left, 0.0) {
                         Some(contact) => contact,
@@ -565,13 +626,14 @@ impl GearMesh {
                 }
             };
             let ids = (i64::from(pair.pinion_tooth), pair.rack_tooth);
-            self.load_contact(law, ids, d, n, point, (mesh_frame, rack, pinion), out);
+            self.load_contact(law, ids, d, n, point, mesh_frame, rel, out);
         }
     }
 
     /// Loads one contact of penetration `d` (m), normal `n` out of the pinion tooth and point
     /// (mesh frame) by the IMPACT law with its friction, and records it in `out`; `ids`: the
-    /// pinion tooth (any integer, taken modulo z) and the rack tooth.
+    /// pinion tooth (any integer, taken modulo z) and the rack tooth; `rel(p)`: the pinion's
+    /// velocity relative to the rack at world point `p`.
     #[allow(clippy::too_many_arguments)]
     fn load_contact(
         &self,
@@ -580,7 +642,8 @@ impl GearMesh {
         d: f64,
         n: Vector,
         point: Vector,
-        (mesh_frame, rack, pinion): (&Pose, &BodyState, &BodyState),
+        mesh_frame: &Pose,
+        rel: &dyn Fn(Vector) -> Vector,
         out: &mut MeshLoad,
     ) {
         if d <= 0.0 {
@@ -588,7 +651,7 @@ impl GearMesh {
         }
         let n = mesh_frame.rotation * n;
         let point = mesh_frame.transform_point(point);
-        let rel = pinion.velocity_at(point) - rack.velocity_at(point);
+        let rel = rel(point);
         let d_rate = rel.dot(n);
         let fnorm = law.normal_force(d, d_rate);
         if fnorm == 0.0 {

@@ -94,20 +94,25 @@ impl PlanarRig {
         let rack = BodyState::at_rest(Pose::IDENTITY);
         for k in 0..self.spec.pinions {
             let c = self.centre(k);
-            let pose = Pose::from_parts(c, Rotation::from_rotation_z(-self.angles[k]));
-            let pinion = BodyState {
-                pose,
-                center_of_mass: c,
-                linvel: Vector::new(self.velocity, 0.0, 0.0),
-                angvel: Vector::new(0.0, 0.0, -self.rates[k]),
-            };
             let mesh = &self.spec.mesh;
             let out = &mut self.loads[k];
             match self.cache {
-                Some(limits) => {
-                    mesh.evaluate_cached(&Pose::IDENTITY, &rack, &pose, &pinion, limits, out)
+                Some(limits) => mesh.evaluate_planar(
+                    (c.x, self.angles[k]),
+                    (self.velocity, self.rates[k]),
+                    limits,
+                    out,
+                ),
+                None => {
+                    let pose = Pose::from_parts(c, Rotation::from_rotation_z(-self.angles[k]));
+                    let pinion = BodyState {
+                        pose,
+                        center_of_mass: c,
+                        linvel: Vector::new(self.velocity, 0.0, 0.0),
+                        angvel: Vector::new(0.0, 0.0, -self.rates[k]),
+                    };
+                    mesh.evaluate(&Pose::IDENTITY, &rack, &pose, &pinion, out)
                 }
-                None => mesh.evaluate(&Pose::IDENTITY, &rack, &pose, &pinion, out),
             }
         }
     }
