@@ -191,3 +191,45 @@ fn bha_scenario_runs_through_run() {
         );
     }
 }
+
+/// Without the `viz` feature, `--rerun` on `run`, `torque-drag` and `compare-wells` is the same
+/// usage error (exit 2, naming the feature), and no file is written.
+#[cfg(not(feature = "viz"))]
+#[test]
+fn rerun_without_viz_is_a_usage_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("unused.rrd");
+    let save = format!("save={}", file.display());
+    let well = [
+        "--survey",
+        "assets/wells/example_survey.csv",
+        "--string",
+        "assets/wells/example_string.toml",
+    ];
+    let commands: [Vec<&str>; 3] = [
+        vec!["run", "--rerun", save.as_str()],
+        [
+            &["torque-drag"][..],
+            &well[..],
+            &["--rerun", save.as_str()][..],
+        ]
+        .concat(),
+        vec![
+            "compare-wells",
+            "--duration",
+            "21",
+            "--rerun",
+            save.as_str(),
+        ],
+    ];
+    for args in &commands {
+        let out = rackdrill(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("built without the `viz` feature"),
+            "{args:?}: {err}"
+        );
+        assert!(!file.exists(), "{args:?}");
+    }
+}

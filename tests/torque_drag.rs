@@ -519,6 +519,7 @@ fn report_reads_files_and_names_bad_input() {
         tob: 0.0,
         formulation: Formulation::Johancsik,
         json: true,
+        rerun: None,
     };
     // The shipped plan lands at its target TVD of 2900 m.
     let rep = report(&args(None, Some(dir.join("example_profile.toml")))).unwrap();

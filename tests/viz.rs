@@ -59,3 +59,223 @@ fn tripping_case_logs_plots_and_world() {
         assert!(rows.contains_key(path), "{path} missing");
     }
 }
+
+/// Every chunk of a finished recording.
+fn chunks(msgs: impl IntoIterator<Item = LogMsg>) -> Vec<Chunk> {
+    msgs.into_iter()
+        .filter_map(|msg| match msg {
+            LogMsg::ArrowMsg(_, arrow) => Some(Chunk::from_arrow_msg(&arrow).unwrap()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The chunks of a saved `.rrd` file.
+fn rrd_chunks(path: &Path) -> Vec<Chunk> {
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    chunks(rerun::external::re_log_encoding::DecoderApp::decode_lazy(file).map(|m| m.unwrap()))
+}
+
+/// The `timeline` times of every temporal row of `entity`, in order.
+fn times(chunks: &[Chunk], entity: &str, timeline: &str) -> Vec<i64> {
+    let mut t: Vec<i64> = chunks
+        .iter()
+        .filter(|c| c.entity_path().to_string() == entity)
+        .flat_map(|c| c.timelines().iter())
+        .filter(|(name, _)| name.as_str() == timeline)
+        .flat_map(|(_, col)| col.times_raw().iter().copied())
+        .collect();
+    t.sort_unstable();
+    t
+}
+
+/// The number of instances of `component` in the static rows of `entity`.
+fn static_instances(
+    chunks: &[Chunk],
+    entity: &str,
+    component: rerun::ComponentDescriptor,
+) -> usize {
+    chunks
+        .iter()
+        .filter(|c| c.entity_path().to_string() == entity && c.is_static())
+        .filter_map(|c| c.components().get_array(component.component))
+        .map(|list| list.values().len())
+        .sum()
+}
+
+/// The shipped example well and string, drilling with 250 kN WOB, which buckles part of the
+/// lateral (docs/torque_drag.md), so `well/buckling` has points.
+fn example_report() -> rackdrill::cli::torque_drag::Report {
+    use rackdrill::well::string::read_string;
+    use rackdrill::well::survey::read_survey_csv;
+    use rackdrill::well::torque_drag::{BitLoads, Formulation};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/wells");
+    let survey = read_survey_csv(&dir.join("example_survey.csv"), None).unwrap();
+    let string = read_string(&dir.join("example_string.toml")).unwrap();
+    let bit = BitLoads {
+        wob: 250e3,
+        tob: 8e3,
+    };
+    rackdrill::cli::torque_drag::compute(&survey, &string, None, bit, Formulation::Johancsik)
+        .unwrap()
+}
+
+/// The well path has one segment and one colour per element of the model, the buckling
+/// points one per flagged node; tension and torque one md sample per node at the nodes' md,
+/// side force one per element at md strictly inside the element.
+#[test]
+fn torque_drag_logs_well_path_and_md_series() {
+    use rackdrill::well::buckling::Buckling;
+    let rep = example_report();
+    let (nodes, elements) = (&rep.model.nodes, &rep.model.elements);
+    let (rec, storage) = rerun::RecordingStreamBuilder::new("rackdrill_test")
+        .memory()
+        .unwrap();
+    let sink = RerunSink::with_stream(rec);
+    sink.log_well(&rep.model, &rep.result).unwrap();
+    sink.finish().unwrap();
+    let chunks = chunks(storage.take());
+    assert!(elements.len() > 100, "{} elements", elements.len());
+    assert_eq!(
+        static_instances(
+            &chunks,
+            "/well/path",
+            rerun::LineStrips3D::descriptor_strips()
+        ),
+        elements.len()
+    );
+    assert_eq!(
+        static_instances(
+            &chunks,
+            "/well/path",
+            rerun::LineStrips3D::descriptor_colors()
+        ),
+        elements.len()
+    );
+    let flagged = rep
+        .result
+        .buckling
+        .iter()
+        .filter(|b| **b != Buckling::None)
+        .count();
+    assert!(flagged > 0);
+    assert_eq!(
+        static_instances(
+            &chunks,
+            "/well/buckling",
+            rerun::Points3D::descriptor_positions()
+        ),
+        flagged
+    );
+    // The md timeline in millimetres, independent of the sink's rounding helper.
+    let node_mm: Vec<i64> = nodes
+        .iter()
+        .map(|n| (n.md * 1000.0).round() as i64)
+        .collect();
+    for path in [
+        "/well/tension/hoisting",
+        "/well/tension/lowering",
+        "/well/tension/rotating",
+        "/well/torque/rotating",
+        "/well/station",
+    ] {
+        assert_eq!(times(&chunks, path, "md_mm"), node_mm, "{path}");
+    }
+    for case in ["hoisting", "lowering", "rotating"] {
+        let t = times(&chunks, &format!("/well/side_force/{case}"), "md_mm");
+        assert_eq!(t.len(), elements.len(), "{case}");
+        for (k, &mm) in t.iter().enumerate() {
+            assert!(node_mm[k] < mm && mm < node_mm[k + 1], "{case} element {k}");
+        }
+    }
+}
+
+/// The colour map against values computed by hand from its definition.
+#[test]
+fn tension_colour_map() {
+    use rackdrill::viz::colormap::diverging_rgb;
+    let max = 4.0e5;
+    assert_eq!(diverging_rgb(0.0, max), [255, 255, 255]);
+    assert_eq!(diverging_rgb(max, max), [255, 0, 0]);
+    assert_eq!(diverging_rgb(-max, max), [0, 0, 255]);
+    // Half the largest tension: 255 * (1 - 0.5) = 127.5, truncated.
+    assert_eq!(diverging_rgb(0.5 * max, max), [255, 127, 127]);
+    assert_eq!(diverging_rgb(-0.5 * max, max), [127, 127, 255]);
+    // Beyond the scale clamps; an unloaded string (scale 0) is white.
+    assert_eq!(diverging_rgb(3.0 * max, max), [255, 0, 0]);
+    assert_eq!(diverging_rgb(1.0, 0.0), [255, 255, 255]);
+}
+
+fn rackdrill_bin(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rackdrill"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+/// `torque-drag --rerun save=FILE` exits 0 and writes a readable recording with the well path
+/// and the series.
+#[test]
+fn torque_drag_cli_saves_rrd() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("well.rrd");
+    let out = rackdrill_bin(&[
+        "torque-drag",
+        "--survey",
+        "assets/wells/example_survey.csv",
+        "--string",
+        "assets/wells/example_string.toml",
+        "--rerun",
+        &format!("save={}", file.display()),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::metadata(&file).unwrap().len() > 0);
+    let chunks = rrd_chunks(&file);
+    let nodes = example_report().model.nodes.len();
+    assert!(
+        static_instances(
+            &chunks,
+            "/well/path",
+            rerun::LineStrips3D::descriptor_strips()
+        ) > 0
+    );
+    assert_eq!(
+        times(&chunks, "/well/tension/hoisting", "md_mm").len(),
+        nodes
+    );
+}
+
+/// `compare-wells --rerun save=FILE` logs both cases' BHA series against time under
+/// `compare/{case}/`.
+#[test]
+fn compare_wells_cli_saves_both_cases() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("compare.rrd");
+    // Just past the scenarios' 20 s transient: enough for the metrics, short for a test.
+    let out = rackdrill_bin(&[
+        "compare-wells",
+        "--duration",
+        "21",
+        "--rerun",
+        &format!("save={}", file.display()),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let chunks = rrd_chunks(&file);
+    for case in ["vertical", "horizontal"] {
+        for channel in ["top_speed", "bit_speed", "top_torque", "tob"] {
+            let path = format!("/compare/{case}/plots/{channel}/bha_{case}");
+            let t = times(&chunks, &path, "sim_time");
+            // 21 s of output at a rate of at least 1 Hz, t = 0 included.
+            assert!(t.len() > 21, "{path}: {} samples", t.len());
+        }
+    }
+}

@@ -133,6 +133,22 @@ pub fn run_bha_with_record(path: &Path) -> Result<(Value, crate::record::Record)
     Ok((v, run.record))
 }
 
+/// A BHA run's record as a [`crate::output::RunOutput`] of `model` for the Rerun sink, which
+/// logs it as `plots/{channel}/{model}` (no parameters or metrics: those are printed).
+pub fn bha_output(
+    scenario: &str,
+    model: &str,
+    record: crate::record::Record,
+) -> crate::output::RunOutput {
+    crate::output::RunOutput {
+        scenario: scenario.to_owned(),
+        model: model.to_owned(),
+        parameters: Vec::new(),
+        metrics: Vec::new(),
+        record,
+    }
+}
+
 /// `rackdrill sweep`: the stick-slip map over set top speed and applied WOB.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SweepArgs {

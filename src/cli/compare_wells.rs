@@ -1,6 +1,8 @@
-//! `rackdrill compare-wells [--vertical FILE] [--horizontal FILE] [--duration S] [--json]`:
-//! the vertical-versus-horizontal comparison of seed 001 section 7.3 (top and bit speed, top
-//! torque and torque on bit of both cases), side by side.
+//! `rackdrill compare-wells [--vertical FILE] [--horizontal FILE] [--duration S] [--json]
+//! [--rerun MODE]`: the vertical-versus-horizontal comparison of seed 001 section 7.3 (top and
+//! bit speed, top torque and torque on bit of both cases), side by side; `--rerun` logs both
+//! runs' series as `run --rerun` does for one BHA scenario, under `compare/vertical/` and
+//! `compare/horizontal/`.
 //!
 //! Named for what it compares (two wells, the same BHA and drive), not `compare`, which the
 //! analytical-versus-prototype comparison of `run --model both` could equally claim.
@@ -12,6 +14,9 @@ use serde_json::{Value, json};
 use super::bha::BhaCliError;
 use super::{shipped_scenario, table};
 use crate::analytical::bha::{BhaMetrics, BhaScenario, run_scenario};
+use crate::error::Error;
+use crate::record::Record;
+use crate::viz::RerunMode;
 
 /// Arguments of `compare-wells`.
 #[derive(Debug, Clone, clap::Args)]
@@ -31,7 +36,17 @@ pub struct CompareWellsArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Stream both runs to Rerun: spawn, connect[=URL] or save=FILE.rrd.
+    #[arg(long)]
+    pub rerun: Option<RerunMode>,
 }
+
+/// The two cases, in the order of `compare`'s arrays.
+const CASES: [&str; 2] = ["vertical", "horizontal"];
+
+/// The series of seed 7.3's comparison, laid out one plot per quantity with both cases.
+#[cfg(feature = "viz")]
+const COMPARED: [&str; 4] = ["top_speed", "bit_speed", "top_torque", "tob"];
 
 /// One metric as `{"value", "unit", "note"?}`, `value` null when not finite or absent.
 fn metric(value: Option<f64>, unit: &str, note: Option<&str>) -> Value {
@@ -105,6 +120,11 @@ fn load(path: &std::path::Path, duration: f64) -> Result<BhaScenario, BhaCliErro
 /// `{"cases": {"vertical": CASE, "horizontal": CASE}}`,
 /// `CASE = {"scenario", "file", "duration", "well": {...}, "metrics": {NAME: {"value","unit","note"?}}}`.
 pub fn compare(args: &CompareWellsArgs) -> Result<Value, BhaCliError> {
+    compare_with_records(args).map(|(v, _)| v)
+}
+
+/// [`compare`] and both runs' time series (vertical, horizontal), for the Rerun sink.
+fn compare_with_records(args: &CompareWellsArgs) -> Result<(Value, [Record; 2]), BhaCliError> {
     let files = [
         args.vertical
             .clone()
@@ -121,7 +141,8 @@ pub fn compare(args: &CompareWellsArgs) -> Result<Value, BhaCliError> {
         || run_scenario(&scenarios[0]),
         || run_scenario(&scenarios[1]),
     );
-    let runs = [v?.1, h?.1];
+    let ((v_run, v_metrics), (h_run, h_metrics)) = (v?, h?);
+    let runs = [v_metrics, h_metrics];
     let case = |k: usize| {
         let sc = &scenarios[k];
         json!({
@@ -132,12 +153,14 @@ pub fn compare(args: &CompareWellsArgs) -> Result<Value, BhaCliError> {
             "metrics": case_metrics(&runs[k], sc.drive.top_speed),
         })
     };
-    Ok(json!({ "cases": { "vertical": case(0), "horizontal": case(1) } }))
+    let v = json!({ "cases": { "vertical": case(0), "horizontal": case(1) } });
+    Ok((v, [v_run.record, h_run.record]))
 }
 
 /// Runs the subcommand: prints the JSON document or the side-by-side table on stdout.
-pub fn run(args: &CompareWellsArgs) -> Result<(), BhaCliError> {
-    let v = compare(args)?;
+pub fn run(args: &CompareWellsArgs) -> Result<(), Error> {
+    let (v, records) = compare_with_records(args)?;
+    observe(args.rerun.as_ref(), &v, records)?;
     if args.json {
         println!(
             "{}",
@@ -147,13 +170,34 @@ pub fn run(args: &CompareWellsArgs) -> Result<(), BhaCliError> {
         let cases = &v["cases"];
         print!(
             "{}",
-            table::columns_table(
-                &["vertical", "horizontal"],
-                &[&cases["vertical"], &cases["horizontal"]]
-            )
+            table::columns_table(&CASES, &[&cases[CASES[0]], &cases[CASES[1]]])
         );
     }
     Ok(())
+}
+
+/// Sends both runs to the Rerun sink when `--rerun` is given: each case's record as
+/// `run --rerun` logs a BHA run ([`super::bha::bha_output`], [`super::log_runs`]) under
+/// `compare/{case}/`, model `bha {case}` (so the legends tell the cases apart), with one
+/// plot per compared quantity holding both cases.
+fn observe(mode: Option<&RerunMode>, v: &Value, records: [Record; 2]) -> Result<(), Error> {
+    let sink = super::open_sink(mode)?;
+    #[cfg(feature = "viz")]
+    if let Some(s) = &sink {
+        s.send_compare_blueprint("compare/", &CASES, &COMPARED)
+            .map_err(|e| Error::Usage(e.to_string()))?;
+    }
+    for (case, record) in CASES.iter().zip(records) {
+        let name = v["cases"][case]["scenario"].as_str().unwrap_or(case);
+        let out = super::bha::bha_output(name, &format!("bha {case}"), record);
+        super::log_runs(
+            sink.as_ref(),
+            &format!("compare/{case}/"),
+            None,
+            std::slice::from_ref(&out),
+        )?;
+    }
+    super::finish_sink(sink, mode)
 }
 
 #[cfg(test)]

@@ -58,8 +58,8 @@ pub fn main() -> i32 {
         Command::Run(args) => run::run(args),
         Command::Validate(args) => validate::run(args),
         Command::Sweep(args) => bha::run_sweep(args).map(|_| 0).map_err(Error::from),
-        Command::CompareWells(args) => compare_wells::run(args).map(|()| 0).map_err(Error::from),
-        Command::TorqueDrag(args) => torque_drag::run(args).map(|()| 0).map_err(Error::from),
+        Command::CompareWells(args) => compare_wells::run(args).map(|()| 0),
+        Command::TorqueDrag(args) => torque_drag::run(args).map(|()| 0),
         Command::Urdf(args) => urdf::run(args),
     };
     match result {
@@ -93,14 +93,24 @@ type Sink = crate::viz::RerunSink;
 #[cfg(not(feature = "viz"))]
 type Sink = ();
 
-/// Opens the Rerun sink for `--rerun MODE`, if given.
+/// Opens the Rerun sink for `--rerun MODE`, if given, with the rig layout.
 pub fn rerun_sink(mode: Option<&crate::viz::RerunMode>) -> Result<Option<Sink>, Error> {
+    let sink = open_sink(mode)?;
+    #[cfg(feature = "viz")]
+    if let Some(s) = &sink {
+        s.send_blueprint()
+            .map_err(|e| Error::Usage(e.to_string()))?;
+    }
+    Ok(sink)
+}
+
+/// Opens the Rerun sink for `--rerun MODE`, if given, without a layout (the caller sends its
+/// own). Without the `viz` feature, `--rerun` is a usage error (exit code 2).
+pub fn open_sink(mode: Option<&crate::viz::RerunMode>) -> Result<Option<Sink>, Error> {
     let Some(mode) = mode else { return Ok(None) };
     #[cfg(feature = "viz")]
     {
         let sink = crate::viz::RerunSink::open(mode).map_err(|e| Error::Usage(e.to_string()))?;
-        sink.send_blueprint()
-            .map_err(|e| Error::Usage(e.to_string()))?;
         Ok(Some(sink))
     }
     #[cfg(not(feature = "viz"))]

@@ -174,13 +174,7 @@ fn run_bha(args: &RunArgs, path: &std::path::Path) -> CmdResult {
     let (out, record) = super::bha::run_bha_with_record(path)?;
     if let Some(mode) = &args.rerun {
         // The BHA series under `plots/{channel}/bha` (no 3D rig: the BHA model has no URDF).
-        let run = RunOutput {
-            scenario: out["scenario"].as_str().unwrap_or("bha").to_owned(),
-            model: "bha".into(),
-            parameters: Vec::new(),
-            metrics: Vec::new(),
-            record,
-        };
+        let run = super::bha::bha_output(out["scenario"].as_str().unwrap_or("bha"), "bha", record);
         let sink = super::rerun_sink(Some(mode))?;
         super::log_runs(sink.as_ref(), "", None, std::slice::from_ref(&run))?;
         super::finish_sink(sink, Some(mode))?;

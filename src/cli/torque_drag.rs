@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 
+use crate::error::Error;
+use crate::viz::RerunMode;
 use crate::well::WellError;
 use crate::well::min_curvature::WellPath;
 use crate::well::profile::read_profile;
@@ -45,6 +47,9 @@ pub struct TorqueDragArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Send the well path and the md series to Rerun: spawn, connect[=URL] or save=FILE.rrd.
+    #[arg(long)]
+    pub rerun: Option<RerunMode>,
 }
 
 /// The model and its result, ready to print.
@@ -220,9 +225,11 @@ pub fn to_table(report: &Report) -> String {
     out
 }
 
-/// Runs the subcommand: prints the JSON document or the table on stdout.
-pub fn run(args: &TorqueDragArgs) -> Result<(), WellError> {
+/// Runs the subcommand: logs to Rerun when `--rerun` is given, then prints the JSON document
+/// or the table on stdout.
+pub fn run(args: &TorqueDragArgs) -> Result<(), Error> {
     let report = report(args)?;
+    observe(args.rerun.as_ref(), &report)?;
     if args.json {
         let stdout = std::io::stdout().lock();
         // A closed stdout (e.g. piped into `head`) is not an input error; nothing to report.
@@ -232,6 +239,20 @@ pub fn run(args: &TorqueDragArgs) -> Result<(), WellError> {
         print!("{}", to_table(&report));
     }
     Ok(())
+}
+
+/// Sends the report to the Rerun sink when `--rerun` is given (entities: `crate::viz::well`).
+fn observe(mode: Option<&RerunMode>, report: &Report) -> Result<(), Error> {
+    let sink = super::open_sink(mode)?;
+    #[cfg(feature = "viz")]
+    if let Some(s) = &sink {
+        let viz = |e: crate::viz::VizError| Error::Usage(e.to_string());
+        s.send_well_blueprint().map_err(viz)?;
+        s.log_well(&report.model, &report.result).map_err(viz)?;
+    }
+    #[cfg(not(feature = "viz"))]
+    let _ = report;
+    super::finish_sink(sink, mode)
 }
 
 #[cfg(test)]

@@ -28,7 +28,7 @@ pub enum VizError {
     Log(String),
 }
 
-fn log_err(e: impl std::fmt::Display) -> VizError {
+pub(super) fn log_err(e: impl std::fmt::Display) -> VizError {
     VizError::Log(e.to_string())
 }
 
@@ -95,6 +95,27 @@ impl RerunSink {
             .into(),
         ]));
         bp.send(&self.rec, BlueprintActivation::default())
+            .map_err(log_err)
+    }
+
+    /// Sends a comparison layout: one time-series plot per channel of `channels`, holding
+    /// that channel of every case, as [`Self::log_series`] logs it with prefix
+    /// `{prefix}{case}/` (`compare/vertical/plots/bit_speed/...` beside
+    /// `compare/horizontal/plots/bit_speed/...`).
+    pub fn send_compare_blueprint(
+        &self,
+        prefix: &str,
+        cases: &[&str],
+        channels: &[&str],
+    ) -> Result<(), VizError> {
+        let views = channels.iter().map(|c| {
+            let contents = cases
+                .iter()
+                .map(|case| format!("+ /{prefix}{case}/plots/{c}/**"));
+            TimeSeriesView::new(*c).with_contents(contents).into()
+        });
+        Blueprint::new(Vertical::new(views))
+            .send(&self.rec, BlueprintActivation::default())
             .map_err(log_err)
     }
 
@@ -259,15 +280,11 @@ fn model_slug(model: &str) -> String {
         .join("_")
 }
 
-/// Blue (compression) through white (zero) to red (full tension), for `x` in [-1, 1].
-fn force_color(x: f64) -> rerun::Color {
-    let x = x.clamp(-1.0, 1.0);
-    let fade = |v: f64| (255.0 * (1.0 - v.abs())) as u8;
-    if x >= 0.0 {
-        rerun::Color::from_rgb(255, fade(x), fade(x))
-    } else {
-        rerun::Color::from_rgb(fade(x), fade(x), 255)
-    }
+/// Blue (compression) through white (zero) to red (full tension), for `x` in [-1, 1]
+/// ([`super::colormap::diverging_rgb`]).
+pub(super) fn force_color(x: f64) -> rerun::Color {
+    let [r, g, b] = super::colormap::diverging_rgb(x, 1.0);
+    rerun::Color::from_rgb(r, g, b)
 }
 
 fn which_rerun() -> Option<std::path::PathBuf> {
