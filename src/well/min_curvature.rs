@@ -9,6 +9,7 @@
 //! accurate at small angles (unlike `acos`) and wraps azimuth across north by construction.
 
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 use super::error::WellError;
 use super::survey::SurveyStation;
@@ -37,7 +38,12 @@ pub fn ratio_factor(beta: f64) -> f64 {
 
 /// Displacement along a minimum-curvature arc of length `dmd` from tangent `t1` to `t2`.
 pub fn arc_step(t1: &Vector3<f64>, t2: &Vector3<f64>, dmd: f64) -> Vector3<f64> {
-    (t1 + t2) * (0.5 * dmd * ratio_factor(dogleg(t1, t2)))
+    arc_displacement(t1, t2, dmd, dogleg(t1, t2))
+}
+
+/// [`arc_step`] with its dogleg `beta` known: `(t1 + t2) dmd RF(beta) / 2`.
+fn arc_displacement(t1: &Vector3<f64>, t2: &Vector3<f64>, dmd: f64, beta: f64) -> Vector3<f64> {
+    (t1 + t2) * (0.5 * dmd * ratio_factor(beta))
 }
 
 /// A point of the well path.
@@ -81,31 +87,46 @@ impl WellPath {
     /// [`super::survey::parse_survey_csv`] guarantees). Two consecutive stations pointing in
     /// opposite directions (dogleg of 180 deg) have no minimum-curvature arc and are an error.
     pub fn from_survey(survey: &[SurveyStation]) -> Result<Self, WellError> {
-        let mut stations: Vec<PathStation> = Vec::with_capacity(survey.len());
-        for s in survey {
-            let t = tangent(s.inc, s.azi);
-            let (pos, beta) = match stations.last() {
-                None => (Vector3::zeros(), 0.0),
-                Some(p) if (p.tangent + t).norm() < 1e-9 => {
-                    return Err(WellError::Mismatch(format!(
-                        "survey stations at md {} m and {} m point in opposite directions \
-                         (dogleg 180 deg): no minimum-curvature arc joins them",
-                        p.md, s.md
-                    )));
+        // Tangents and arcs are per station and per interval, so they are computed in parallel;
+        // only the positions' running sum is sequential.
+        let tangents: Vec<Vector3<f64>> =
+            survey.par_iter().map(|s| tangent(s.inc, s.azi)).collect();
+        if let Some(i) = (1..survey.len()).find(|&i| (tangents[i - 1] + tangents[i]).norm() < 1e-9)
+        {
+            return Err(WellError::Mismatch(format!(
+                "survey stations at md {} m and {} m point in opposite directions \
+                 (dogleg 180 deg): no minimum-curvature arc joins them",
+                survey[i - 1].md,
+                survey[i].md
+            )));
+        }
+        let mut stations: Vec<PathStation> = survey
+            .par_iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let t = tangents[i];
+                // The arc from the previous station, as a displacement for now.
+                let (step, beta) = if i == 0 {
+                    (Vector3::zeros(), 0.0)
+                } else {
+                    let p = &tangents[i - 1];
+                    let beta = dogleg(p, &t);
+                    let dmd = s.md - survey[i - 1].md;
+                    (arc_displacement(p, &t, dmd, beta), beta)
+                };
+                PathStation {
+                    md: s.md,
+                    inc: s.inc,
+                    azi: s.azi,
+                    tangent: t,
+                    pos: step,
+                    dogleg: beta,
                 }
-                Some(p) => (
-                    p.pos + arc_step(&p.tangent, &t, s.md - p.md),
-                    dogleg(&p.tangent, &t),
-                ),
-            };
-            stations.push(PathStation {
-                md: s.md,
-                inc: s.inc,
-                azi: s.azi,
-                tangent: t,
-                pos,
-                dogleg: beta,
-            });
+            })
+            .collect();
+        for i in 1..stations.len() {
+            let prev = stations[i - 1].pos;
+            stations[i].pos += prev;
         }
         Ok(Self { stations })
     }

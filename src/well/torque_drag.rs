@@ -31,6 +31,7 @@
 //! bottom.
 
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 use super::buckling::{self, Buckling};
 use super::min_curvature::{PathStation, WellPath};
@@ -131,8 +132,9 @@ impl StringModel {
         let bit_md = sections.first().map_or(path.total_md(), |s| s.bottom_md);
         let boundaries: Vec<f64> = sections.iter().map(|s| s.top_md).collect();
         let nodes = path.resample(bit_md, &boundaries);
+        // Each element from its two nodes alone: built in parallel.
         let elements = nodes
-            .windows(2)
+            .par_windows(2)
             .map(|pair| {
                 let (a, b) = (&pair[0], &pair[1]);
                 let mid = 0.5 * (a.md + b.md);
@@ -276,17 +278,24 @@ pub fn analyse(
     formulation: Formulation,
 ) -> TorqueDrag {
     let off_bottom = |op| solve_case(model, mu, op, 0.0, 0.0, formulation);
-    let (hoisting, lowering, rotating) = (
-        off_bottom(Operation::Hoisting),
-        off_bottom(Operation::Lowering),
-        solve_case(
-            model,
-            mu,
-            Operation::Rotating,
-            -bit.wob,
-            bit.tob,
-            formulation,
-        ),
+    // The three operations are independent sweeps of the same model: run side by side.
+    let ((hoisting, lowering), rotating) = rayon::join(
+        || {
+            rayon::join(
+                || off_bottom(Operation::Hoisting),
+                || off_bottom(Operation::Lowering),
+            )
+        },
+        || {
+            solve_case(
+                model,
+                mu,
+                Operation::Rotating,
+                -bit.wob,
+                bit.tob,
+                formulation,
+            )
+        },
     );
     let last = model.elements.len().saturating_sub(1);
     let buckling = model
