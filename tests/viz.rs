@@ -214,28 +214,35 @@ fn rackdrill_bin(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
-/// `torque-drag --rerun save=FILE` exits 0 and writes a readable recording with the well path
-/// and the series.
-#[test]
-fn torque_drag_cli_saves_rrd() {
+/// Runs the CLI with `args` and `--rerun save=FILE` into a temporary file, asserts the exit
+/// code 0 and a non-empty file, and returns the file's chunks.
+fn saved_chunks(args: &[&str]) -> Vec<Chunk> {
     let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("well.rrd");
-    let out = rackdrill_bin(&[
-        "torque-drag",
-        "--survey",
-        "assets/wells/example_survey.csv",
-        "--string",
-        "assets/wells/example_string.toml",
-        "--rerun",
-        &format!("save={}", file.display()),
-    ]);
+    let file = dir.path().join("out.rrd");
+    let save = format!("save={}", file.display());
+    let mut all = args.to_vec();
+    all.extend(["--rerun", save.as_str()]);
+    let out = rackdrill_bin(&all);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(std::fs::metadata(&file).unwrap().len() > 0);
-    let chunks = rrd_chunks(&file);
+    rrd_chunks(&file)
+}
+
+/// `torque-drag --rerun save=FILE` exits 0 and writes a readable recording with the well path
+/// and the series.
+#[test]
+fn torque_drag_cli_saves_rrd() {
+    let chunks = saved_chunks(&[
+        "torque-drag",
+        "--survey",
+        "assets/wells/example_survey.csv",
+        "--string",
+        "assets/wells/example_string.toml",
+    ]);
     let nodes = example_report().model.nodes.len();
     assert!(
         static_instances(
@@ -254,22 +261,8 @@ fn torque_drag_cli_saves_rrd() {
 /// `compare/{case}/`.
 #[test]
 fn compare_wells_cli_saves_both_cases() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("compare.rrd");
     // Just past the scenarios' 20 s transient: enough for the metrics, short for a test.
-    let out = rackdrill_bin(&[
-        "compare-wells",
-        "--duration",
-        "21",
-        "--rerun",
-        &format!("save={}", file.display()),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let chunks = rrd_chunks(&file);
+    let chunks = saved_chunks(&["compare-wells", "--duration", "21"]);
     for case in ["vertical", "horizontal"] {
         for channel in ["top_speed", "bit_speed", "top_torque", "tob"] {
             let path = format!("/compare/{case}/plots/{channel}/bha_{case}");

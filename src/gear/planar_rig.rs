@@ -49,16 +49,7 @@ impl PlanarRig {
         angles: &[f64],
         cache: Option<CacheLimits>,
     ) -> Result<Self, GearError> {
-        if angles.len() != spec.pinions {
-            return Err(GearError::Geometry {
-                field: "pinions",
-                reason: format!(
-                    "{} initial angles for {} pinions",
-                    angles.len(),
-                    spec.pinions
-                ),
-            });
-        }
+        spec.check_angles(angles)?;
         let angles: Vec<f64> = angles
             .iter()
             .enumerate()

@@ -69,6 +69,22 @@ impl RigSpec {
         [-half + margin, half - margin - span]
     }
 
+    /// One initial angle per pinion, or the error naming the mismatch.
+    pub fn check_angles(&self, angles: &[f64]) -> Result<(), GearError> {
+        if angles.len() == self.pinions {
+            Ok(())
+        } else {
+            Err(GearError::Geometry {
+                field: "pinions",
+                reason: format!(
+                    "{} initial angles for {} pinions",
+                    angles.len(),
+                    self.pinions
+                ),
+            })
+        }
+    }
+
     /// Pinion k's centre along X from the first pinion (m).
     pub fn pinion_offset(&self, k: usize) -> f64 {
         k as f64 * self.spacing_pitches * self.mesh.geometry.pitch()
@@ -131,16 +147,7 @@ impl TestRig {
     /// (`local_frame2` rotated by `+angle` about `Z`, so the body's rotation at joint coordinate
     /// 0 is `R_z(-angle)`).
     pub fn with_angles(spec: RigSpec, angles: &[f64]) -> Result<Self, GearError> {
-        if angles.len() != spec.pinions {
-            return Err(GearError::Geometry {
-                field: "pinions",
-                reason: format!(
-                    "{} initial angles for {} pinions",
-                    angles.len(),
-                    spec.pinions
-                ),
-            });
-        }
+        spec.check_angles(angles)?;
         let g = spec.mesh.geometry;
         let r = g.pitch_radius();
         let mut world = PhysicsWorld::new();
