@@ -590,3 +590,28 @@ fn planar_rig_reproduces_the_rapier_rig() {
     assert!(dx < 1e-8, "{dx} m");
     assert!(df < 1e-3 * peak, "{df} N");
 }
+
+#[test]
+fn most_loaded_pairs_come_largest_first() {
+    use rackdrill::gear::ToothLoad;
+    let tooth = |f: f64| ToothLoad {
+        pinion_tooth: 0,
+        rack_tooth: 0,
+        normal_force: f,
+        force: Vector::ZERO,
+        point: Vector::ZERO,
+        penetration: 0.0,
+    };
+    let mut load = MeshLoad::default();
+    assert_eq!(load.most_loaded::<2>(), [None, None]);
+    load.teeth.push(tooth(5.0));
+    assert_eq!(
+        load.most_loaded::<2>().map(|t| t.map(|t| t.normal_force)),
+        [Some(5.0), None]
+    );
+    load.teeth.extend([tooth(9.0), tooth(7.0), tooth(1.0)]);
+    assert_eq!(
+        load.most_loaded::<2>().map(|t| t.map(|t| t.normal_force)),
+        [Some(9.0), Some(7.0)]
+    );
+}

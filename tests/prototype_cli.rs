@@ -129,3 +129,61 @@ fn load_reversal_json_reports_the_gear_loads() {
     assert_eq!(p["addendum_coeff"], 1.0);
     assert_eq!(p["reversals"], 2.0);
 }
+
+/// The per-tooth channels of the load-reversal run (issue 4, item 3): while every engaged
+/// pinion holds the string (the first second, quasi-static), the tooth forces act along the
+/// line of action, so the two most loaded pairs' normal forces times cos(alpha) add up to the
+/// pinion's tangential mesh force (the mean over the substep against the last subcycle: the
+/// mesh ringing is far below 1 %), the most loaded pair's contact lies on the line of action
+/// through the pitch point, `along sin(alpha) = +-off cos(alpha)` (to 0.1 mm: the deflection
+/// and the corner contacts), and its penetration d gives k d^e (the damping vanishes at rest).
+#[test]
+fn per_tooth_channels_balance_the_mesh_force() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/load_reversal.toml");
+    let s = Scenario::load(&path).unwrap();
+    let out = prototype::scenario_run::run(&s, 1.0, Fidelity::SCENARIO).unwrap();
+    let r = &out.record;
+    let ca = 20f64.to_radians().cos();
+    let gear = s.gear.as_ref().unwrap();
+    let rackdrill::gear::Coupling::ToothContact(law) = gear.coupling() else {
+        panic!("load_reversal uses tooth contact");
+    };
+    let k = 1;
+    let get = |n: &str| r.get(&format!("{n}_{k}")).unwrap();
+    let (mesh, fa, fb) = (
+        get("mesh_force"),
+        get("tooth_force_a"),
+        get("tooth_force_b"),
+    );
+    let (da, pairs) = (get("penetration_a"), get("tooth_pairs"));
+    let (along, off) = (get("contact_along_a"), get("contact_off_a"));
+    let sa = 20f64.to_radians().sin();
+    let mut checked = 0;
+    for i in 1..mesh.len() {
+        assert!(fa[i] >= fb[i]);
+        assert_eq!(pairs[i] > 1.5, fb[i] > 0.0, "sample {i}");
+        let sum = (fa[i] + fb[i]) * ca;
+        assert!(
+            (sum - mesh[i].abs()).abs() < 0.01 * mesh[i].abs(),
+            "sample {i}: {sum} vs {}",
+            mesh[i]
+        );
+        let on_line = (along[i] * sa - off[i] * ca)
+            .abs()
+            .min((along[i] * sa + off[i] * ca).abs());
+        assert!(
+            on_line < 1e-4,
+            "sample {i}: {} m off the line of action",
+            on_line
+        );
+        // The elastic part of the IMPACT law.
+        let elastic = law.stiffness * da[i].powf(law.exponent);
+        assert!(
+            (elastic - fa[i]).abs() < 0.01 * fa[i],
+            "sample {i}: {elastic} vs {}",
+            fa[i]
+        );
+        checked += 1;
+    }
+    assert!(checked > 50);
+}

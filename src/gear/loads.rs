@@ -67,6 +67,30 @@ impl MeshLoad {
         &self.cache.pairs
     }
 
+    /// The `N` tooth pairs in contact with the largest normal forces, largest first; `None`
+    /// past the pairs in contact.
+    pub fn most_loaded<const N: usize>(&self) -> [Option<&ToothLoad>; N] {
+        let mut best: [Option<&ToothLoad>; N] = [None; N];
+        for t in &self.teeth {
+            let mut t = t;
+            for slot in best.iter_mut() {
+                match slot {
+                    Some(b) if b.normal_force >= t.normal_force => {}
+                    Some(b) => {
+                        let displaced = *b;
+                        *slot = Some(t);
+                        t = displaced;
+                    }
+                    None => {
+                        *slot = Some(t);
+                        break;
+                    }
+                }
+            }
+        }
+        best
+    }
+
     /// Tooth pairs in contact.
     pub fn pairs(&self) -> usize {
         self.teeth.len()

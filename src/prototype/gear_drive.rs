@@ -214,6 +214,12 @@ impl GearDrive {
         (self.rig.carriage_travel(), self.rig.carriage_velocity())
     }
 
+    /// Pinion k's centre along the rack in the mesh frame (m), where its contact points are
+    /// measured from.
+    pub fn pinion_centre(&self, k: usize) -> f64 {
+        self.rig.first_pinion_x() + self.rig.spec.pinion_offset(k)
+    }
+
     /// The loads of the last subcycle, per pinion.
     pub fn loads(&self) -> &[MeshLoad] {
         &self.rig.loads

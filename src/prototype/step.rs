@@ -132,13 +132,24 @@ pub const RIG_CHANNELS: [(&str, &str); 8] = [
 /// Per-pinion channels of a compliant coupling, `{name}_{k}` for pinion k = 1..N: the mean
 /// mesh force along the rack over the substep (up positive), and from the last mesh subcycle
 /// the tooth pairs in contact, the largest tooth normal force, the largest Lewis root stress
-/// and the transmission error.
-pub const GEAR_CHANNELS: [(&str, &str); 5] = [
+/// and the transmission error; then the two most loaded tooth pairs in contact, `a` and `b`
+/// (the contact ratio is below 2), each with its normal force, penetration and contact point
+/// in the mesh frame (along the rack from the pinion centre, and off the rack's pitch line);
+/// zeros for a pair not in contact.
+pub const GEAR_CHANNELS: [(&str, &str); 13] = [
     ("mesh_force", "N"),
     ("tooth_pairs", "1"),
     ("max_tooth_force", "N"),
     ("root_stress", "Pa"),
     ("transmission_error", "m"),
+    ("tooth_force_a", "N"),
+    ("penetration_a", "m"),
+    ("contact_along_a", "m"),
+    ("contact_off_a", "m"),
+    ("tooth_force_b", "N"),
+    ("penetration_b", "m"),
+    ("contact_along_b", "m"),
+    ("contact_off_b", "m"),
 ];
 
 impl Prototype {
@@ -441,6 +452,12 @@ impl Prototype {
                             l.max_root_stress,
                             l.transmission_error,
                         ]);
+                        let centre = g.pinion_centre(k);
+                        for t in l.most_loaded::<2>() {
+                            row.extend(t.map_or([0.0; 4], |t| {
+                                [t.normal_force, t.penetration, t.point.x - centre, t.point.y]
+                            }));
+                        }
                     }
                     None => row.extend([0.0; GEAR_CHANNELS.len()]),
                 }
