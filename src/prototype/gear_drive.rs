@@ -29,10 +29,13 @@ pub const PINION_DENSITY: f64 = 7850.0;
 /// by an eighth of a pitch each (`docs/gears.md`, "In the prototype").
 pub const SPACING_PITCHES: f64 = 8.125;
 
-/// Largest `omega_m h_m` of the mesh subcycles: symplectic Euler is stable below 2; 0.5 keeps the
-/// mesh mode's period resolved by 12 subcycles (at 1.0 the validation rows degraded: measured,
-/// `docs/gears.md`).
-pub const MESH_OMEGA_H: f64 = 0.5;
+/// Largest `omega_m h_m` of the mesh subcycles: symplectic Euler is stable below 2, and its
+/// phase error is `(omega h)^2 / 24`, 2 % here; the mesh mode's period takes 9 subcycles (9 per
+/// 1 ms string substep for the reference gear). Measured against 0.5 (13 subcycles): the
+/// validation rows moved by at most 0.5 % (the tripping peak acceleration, which carries the
+/// tooth-passing ripple), the load-reversal rows by under 1e-4; the gear's cost fell by a third
+/// (`docs/gears.md`, "Cost in the prototype"). At 1.0 the rows degraded.
+pub const MESH_OMEGA_H: f64 = 0.7;
 
 /// When `tooth_contact` queries its tooth pairs again (`docs/gears.md`, "Cost in the
 /// prototype"): after 2 mm of roll (a thirty-seventh of the base pitch; between queries every
