@@ -62,11 +62,6 @@ impl MeshLoad {
         self.teeth.push(t);
     }
 
-    /// The tooth pairs near mesh of the last query, in contact or within its margin.
-    pub fn pairs_near_mesh(&self) -> &[super::mesh::ToothPair] {
-        &self.cache.pairs
-    }
-
     /// The `N` tooth pairs in contact with the largest normal forces, largest first; `None`
     /// past the pairs in contact.
     pub fn most_loaded<const N: usize>(&self) -> [Option<&ToothLoad>; N] {

@@ -26,7 +26,7 @@ pub mod rig;
 pub use coupling::{BodyState, Coupling, ImpactLaw, MeshSpring, rigid_travel};
 pub use geometry::GearGeometry;
 pub use loads::{MeshLoad, ToothLoad};
-pub use mesh::{CacheLimits, GearMesh, MeshKinematics, PairCache, ToothPair};
+pub use mesh::{CacheLimits, GearMesh, MeshKinematics};
 
 /// Invalid gear input or a gear simulation that went unstable.
 #[derive(Debug, thiserror::Error, PartialEq)]

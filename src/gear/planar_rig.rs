@@ -161,9 +161,4 @@ impl PlanarRig {
     pub fn pinion_rate(&self, k: usize) -> f64 {
         self.rates[k]
     }
-
-    /// Pinion k's angle about -Z from the mesh frame's X (rad, not wrapped).
-    pub fn pinion_angle(&self, k: usize) -> f64 {
-        self.angles[k]
-    }
 }
