@@ -35,6 +35,8 @@ pub struct GearMesh {
     /// the tip circle: constants of [`Self::load_pairs`].
     base_half_angle: f64,
     tip_involute: f64,
+    /// `(sin, cos, tan)` of the pressure angle, read in every mesh subcycle.
+    pressure: (f64, f64, f64),
 }
 
 /// Pinion kinematics in the mesh frame.
@@ -112,6 +114,10 @@ impl GearMesh {
             window: (reach / dtheta).ceil() as i64,
             base_half_angle: geometry.tooth_half_angle_at(geometry.base_radius()),
             tip_involute: involute_fn((geometry.base_radius() / geometry.tip_radius()).acos()),
+            pressure: {
+                let (sa, ca) = geometry.pressure_angle.sin_cos();
+                (sa, ca, sa / ca)
+            },
         })
     }
 
@@ -149,7 +155,7 @@ impl GearMesh {
         let g = &self.geometry;
         let angle = wrap(angle, 2.0 * PI);
         let te = wrap(travel - g.pitch_radius() * angle, g.pitch());
-        let ca = g.pressure_angle.cos();
+        let ca = self.pressure.1;
         MeshKinematics {
             travel,
             angle,
@@ -198,7 +204,7 @@ impl GearMesh {
         let g = &self.geometry;
         let f = spring.normal_force(kin.approach, kin.approach_rate, g.normal_backlash());
         if f != 0.0 {
-            let (sa, ca) = g.pressure_angle.sin_cos();
+            let (sa, ca, _) = self.pressure;
             // Line of action of the drive (+) flank, pushing the pinion +X and away from the
             // rack; the coast flank's mirrors X. Both pass the pitch point.
             let n = Vector::new(f.signum() * ca, sa, 0.0);
@@ -373,7 +379,7 @@ impl GearMesh {
     /// point on the pitch line (mesh frame).
     fn flank_plane(&self, xk: f64, left: bool) -> (Vector, Vector) {
         let g = &self.geometry;
-        let (sa, ca) = g.pressure_angle.sin_cos();
+        let (sa, ca, _) = self.pressure;
         let side = if left { -1.0 } else { 1.0 };
         (
             Vector::new(side * ca, sa, 0.0),
@@ -473,7 +479,7 @@ impl GearMesh {
         let (_, origin) = self.flank_plane(xk, left);
         let side = if left { -1.0 } else { 1.0 };
         let y_tip = g.addendum_coeff * g.module;
-        let p = origin + Vector::new(-side * g.pressure_angle.tan() * y_tip, y_tip, 0.0);
+        let p = origin + Vector::new(-side * self.pressure.2 * y_tip, y_tip, 0.0);
         // In the tooth's frame the centreline is -Y.
         let b = tooth.inverse_transform_point(p);
         let rho = b.x.hypot(b.y);
@@ -541,7 +547,7 @@ impl GearMesh {
         let to_body = Rotation::from_rotation_z(kin.angle);
         let to_mesh = to_body.inverse();
         let dtheta = 2.0 * PI / f64::from(g.teeth);
-        let tan_a = g.pressure_angle.tan();
+        let tan_a = self.pressure.2;
         let reach = ds.abs() + da.abs() * ra;
         for pair in &cache.pairs {
             if pair.plane_depth + reach <= 0.0 {
