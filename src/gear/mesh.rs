@@ -185,7 +185,7 @@ impl GearMesh {
                 let q = mesh_frame.inv_mul(gear_frame);
                 let rel = |p: Vector| pinion.velocity_at(p) - rack.velocity_at(p);
                 self.candidates(&kin, &q, 0.0, |j, k, tooth, xk, left| {
-                    if let Some((d, n, point)) = self.pair_contact(tooth, xk, left, 0.0) {
+                    if let Some((d, n, point)) = self.pair_contact(tooth, xk, left) {
                         self.load_contact(&law, (j, k), d, n, point, mesh_frame, &rel, out);
                     }
                 });
@@ -309,7 +309,7 @@ impl GearMesh {
     /// Contact of a pinion tooth (pose `tooth` in the mesh frame) with rack tooth `k` centred at
     /// `xk`, whose left (`left = true`) or right flank faces it: (penetration, mesh-frame normal
     /// out of the pinion tooth, mesh-frame contact point in the mid-face plane); `None` when the
-    /// gap exceeds `margin` (m).
+    /// teeth do not touch.
     ///
     /// First the parry halfspace query against the facing flank's plane: the rack tooth lies in
     /// that halfspace, so no penetration of it means no contact (an exact separating axis). If the
@@ -317,15 +317,9 @@ impl GearMesh {
     /// of the tip corner), the flank normal is the direction of least penetration and the
     /// halfspace contact is the contact. Otherwise (the rack tip corner on the pinion flank, at
     /// the start of approach) the full GJK/EPA query between the two convex shapes decides.
-    fn pair_contact(
-        &self,
-        tooth: &Pose,
-        xk: f64,
-        left: bool,
-        margin: f64,
-    ) -> Option<(f64, Vector, Vector)> {
+    fn pair_contact(&self, tooth: &Pose, xk: f64, left: bool) -> Option<(f64, Vector, Vector)> {
         let g = &self.geometry;
-        let (normal, c) = self.plane_contact(tooth, xk, left, margin)?;
+        let (normal, c) = self.plane_contact(tooth, xk, left, 0.0)?;
         let deepest = tooth.transform_point(c.point2);
         let (y_root, y_tip) = (-g.dedendum_coeff * g.module, g.addendum_coeff * g.module);
         if deepest.y > y_root && deepest.y < y_tip - 1e-4 {
@@ -338,14 +332,13 @@ impl GearMesh {
             self.pinion_tooth
                 .local_support_point(tooth.rotation.inverse() * -Vector::Y),
         );
-        if lowest.y >= y_tip + margin {
+        if lowest.y >= y_tip {
             return None;
         }
         let rack_pose = Pose::from_translation(Vector::new(xk, 0.0, 0.0));
         let pos12 = tooth.inv_mul(&rack_pose);
-        let c =
-            contact_support_map_support_map(&pos12, &self.pinion_tooth, &self.rack_tooth, margin)?;
-        if c.dist > margin {
+        let c = contact_support_map_support_map(&pos12, &self.pinion_tooth, &self.rack_tooth, 0.0)?;
+        if c.dist >= 0.0 {
             return None;
         }
         let mut pt = 0.5 * (tooth.transform_point(c.point1) + rack_pose.transform_point(c.point2));
@@ -385,6 +378,15 @@ impl GearMesh {
             Vector::new(side * ca, sa, 0.0),
             Vector::new(xk + side * 0.5 * g.tooth_thickness(), 0.0, 0.0),
         )
+    }
+
+    /// The tip corner of rack tooth `xk`'s left or right flank: on the flank's plane, at the
+    /// rack tip line `h_a m` (mesh frame).
+    fn rack_tip_corner(&self, xk: f64, left: bool) -> Vector {
+        let (_, origin) = self.flank_plane(xk, left);
+        let side = if left { -1.0 } else { 1.0 };
+        let y_tip = self.geometry.addendum_coeff * self.geometry.module;
+        origin + Vector::new(-side * self.pressure.2 * y_tip, y_tip, 0.0)
     }
 
     /// The tooth pairs near mesh: `each(j, k, tooth, xk, left)` for pinion tooth `j` (pose
@@ -476,12 +478,8 @@ impl GearMesh {
     /// `beta(r_start)` either side): a bound, not the contact.
     fn rack_corner_within(&self, tooth: &Pose, xk: f64, left: bool, margin: f64) -> bool {
         let g = &self.geometry;
-        let (_, origin) = self.flank_plane(xk, left);
-        let side = if left { -1.0 } else { 1.0 };
-        let y_tip = g.addendum_coeff * g.module;
-        let p = origin + Vector::new(-side * self.pressure.2 * y_tip, y_tip, 0.0);
         // In the tooth's frame the centreline is -Y.
-        let b = tooth.inverse_transform_point(p);
+        let b = tooth.inverse_transform_point(self.rack_tip_corner(xk, left));
         let rho = b.x.hypot(b.y);
         let r_start = g.base_radius().max(g.root_radius());
         let off = b.x.atan2(-b.y).abs();
@@ -547,7 +545,6 @@ impl GearMesh {
         let to_body = Rotation::from_rotation_z(kin.angle);
         let to_mesh = to_body.inverse();
         let dtheta = 2.0 * PI / f64::from(g.teeth);
-        let tan_a = self.pressure.2;
         let reach = ds.abs() + da.abs() * ra;
         for pair in &cache.pairs {
             if pair.plane_depth + reach <= 0.0 {
@@ -555,7 +552,8 @@ impl GearMesh {
                 // the gap.
                 continue;
             }
-            let (normal, origin) = self.flank_plane(g.rack_tooth_x(pair.rack_tooth), pair.left);
+            let xk = g.rack_tooth_x(pair.rack_tooth);
+            let (normal, origin) = self.flank_plane(xk, pair.left);
             let n0 = -normal;
             // The rack's left flank faces the pinion flank counter-clockwise of its centreline.
             let sigma = if pair.left { 1.0 } else { -1.0 };
@@ -583,10 +581,9 @@ impl GearMesh {
             };
             let rs = (xs - c).length();
             let xr = xs - d_flank * n0;
-            // The rack tip corner (on the flank plane, at the tip line) in the pinion flank.
+            // The rack tip corner in the pinion flank.
             let rack_corner = || {
-                let side = if pair.left { -1.0 } else { 1.0 };
-                let p = origin + Vector::new(-side * tan_a * y_tip, y_tip, 0.0);
+                let p = self.rack_tip_corner(xk, pair.left);
                 let b = to_body * (p - c);
                 let rho = b.length();
                 (rho > r_start && rho < ra).then(|| {
@@ -624,8 +621,7 @@ impl GearMesh {
                         * Pose::from_rotation(Rotation::from_rotation_z(
                             f64::from(pair.pinion_tooth) * dtheta,
                         ));
-                    let xk = g.rack_tooth_x(pair.rack_tooth);
-                    match self.pair_contact(&tooth, xk, pair.left, 0.0) {
+                    match self.pair_contact(&tooth, xk, pair.left) {
                         Some(contact) => contact,
                         None => continue,
                     }
