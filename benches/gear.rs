@@ -1,5 +1,7 @@
 //! Cost of the gear coupling per substep for the 8 pinions of the reference rig (`docs/gears.md`,
-//! "Cost in the prototype": at most a factor 2 on the n = 300 tripping prototype). Reported per substep, in microseconds.
+//! "Cost in the prototype": at most a factor 2 on the n = 300 tripping prototype). Reported per substep, in microseconds;
+//! with the floor under the rapier rig's step: its world's step alone, the same bodies on impulse joints, an empty
+//! world (`docs/decisions.md`, "The gear subsystem runs on rapier bodies and joints from the URDF").
 
 use std::f64::consts::PI;
 
@@ -9,6 +11,9 @@ use rackdrill::gear::iso6336::static_contact;
 use rackdrill::gear::rig::{Carriage, RapierRig, RigSpec};
 use rackdrill::gear::{
     BodyState, Coupling, GearGeometry, GearMesh, ImpactLaw, MeshLoad, MeshSpring,
+};
+use rapier3d_f64::prelude::{
+    PhysicsWorld, PrismaticJointBuilder, RevoluteJointBuilder, RigidBodyBuilder,
 };
 
 const PINIONS: usize = 8;
@@ -87,6 +92,62 @@ fn rig_step(c: &mut Criterion) {
     c.bench_function("tooth_contact_8_pinions_rapier_rig_step", |b| {
         b.iter(|| rig.step().unwrap())
     });
+    // The floor under the rig's step: rapier's `PhysicsWorld::step` alone, on the rig's world
+    // (no mesh forces evaluated; the forces of one rig step applied, rapier keeps them, so the
+    // bodies stay awake) and on an empty world with the rig's integration parameters.
+    rig.step().unwrap();
+    c.bench_function("rapier_rig_world_step_alone", |b| {
+        b.iter(|| rig.world.step())
+    });
+    let mut empty = PhysicsWorld::new();
+    empty.integration_parameters = rig.world.integration_parameters;
+    c.bench_function("rapier_empty_world_step", |b| b.iter(|| empty.step()));
+    // The alternative to the multibody joints: the same bodies on impulse joints, solved
+    // iteratively with the rig's one solver pass (so the joints hold only approximately).
+    let mut impulse = impulse_joint_rig(&rig);
+    c.bench_function("rapier_rig_world_step_impulse_joints", |b| {
+        b.iter(|| impulse.step())
+    });
+}
+
+/// The bodies of `rig`'s world (same positions and mass properties, unturned) on impulse joints: the
+/// carriage on a prismatic joint to the rack, each pinion on a revolute joint to the carriage.
+fn impulse_joint_rig(rig: &RapierRig) -> PhysicsWorld {
+    let mut w = PhysicsWorld::new();
+    w.gravity = Vector::ZERO;
+    w.integration_parameters = rig.world.integration_parameters;
+    let mut bodies = rig.world.bodies.iter().map(|(_, rb)| rb);
+    let rack = w.insert_body(RigidBodyBuilder::fixed());
+    bodies.next();
+    let carriage_rb = bodies.next().unwrap();
+    let at = carriage_rb.translation();
+    let carriage = w.insert_body(
+        RigidBodyBuilder::dynamic()
+            .can_sleep(false)
+            .translation(at)
+            .additional_mass_properties(carriage_rb.mass_properties().local_mprops),
+    );
+    w.insert_impulse_joint(
+        rack,
+        carriage,
+        PrismaticJointBuilder::new(Vector::X).local_anchor1(at),
+    );
+    for rb in bodies {
+        // Awake and driven, as the rig's pinions are: the motor torque of `rig_step`.
+        let h = w.insert_body(
+            RigidBodyBuilder::dynamic()
+                .can_sleep(false)
+                .translation(rb.translation())
+                .additional_mass_properties(rb.mass_properties().local_mprops),
+        );
+        w.bodies[h].add_torque(Vector::new(0.0, 0.0, -2e4), true);
+        w.insert_impulse_joint(
+            carriage,
+            h,
+            RevoluteJointBuilder::new(Vector::Z).local_anchor1(rb.translation() - at),
+        );
+    }
+    w
 }
 
 criterion_group!(benches, evaluate_all, rig_step);

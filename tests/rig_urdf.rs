@@ -8,7 +8,7 @@ use std::process::{Command, Output};
 mod common;
 
 use rackdrill::prototype::scenario_run::{Fidelity, params};
-use rackdrill::prototype::urdf_gen::{URDF_FILE, rig_meshes, rig_only_urdf};
+use rackdrill::prototype::urdf_gen::{URDF_FILE, rig_drawing, rig_meshes, rig_only_urdf};
 use rackdrill::scenario::Scenario;
 
 const SCENARIO: &str = "assets/scenarios/tripping_three_pinions.toml";
@@ -202,6 +202,50 @@ fn a_rig_the_gear_subsystem_cannot_take_names_the_joint() {
         err.contains("heavy.urdf")
             && err.contains("pinion_3_joint")
             && err.contains("identical pinions"),
+        "{err}"
+    );
+}
+
+/// The viewer's drawing of a rig of one's own is the file's: its links and the bytes of the
+/// meshes beside it, byte for byte; a mesh that is not there is an input error naming the URDF
+/// file, the link and the mesh, and `run --rerun` exits 2 with it.
+#[test]
+fn the_drawing_of_an_own_rig_is_the_files() {
+    let s = Scenario::load(&root().join(SCENARIO)).unwrap();
+    let p = params(&s, Fidelity::VERIFICATION).unwrap();
+    let d = rig_drawing(&p.rig).unwrap();
+    assert_eq!(
+        d.robot
+            .links
+            .iter()
+            .filter(|l| l.name.starts_with("pinion_"))
+            .count(),
+        3
+    );
+    let dir = root().join("urdf/three_pinions");
+    for name in ["meshes/pinion.obj", "meshes/rack.obj"] {
+        let (_, bytes) = d.meshes.iter().find(|(f, _)| f == name).unwrap();
+        assert_eq!(bytes, &std::fs::read(dir.join(name)).unwrap(), "{name}");
+    }
+    // The URDF alone in a folder without its meshes.
+    let tmp = tempfile::tempdir().unwrap();
+    let lone = tmp.path().join("rig.urdf");
+    std::fs::copy(dir.join("rig.urdf"), &lone).unwrap();
+    let path = scenario_naming(tmp.path(), &lone);
+    let out = rackdrill(&[
+        "run",
+        path.to_str().unwrap(),
+        "--duration",
+        "0.1",
+        "--rerun",
+        &format!("save={}", tmp.path().join("r.rrd").display()),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&lone.display().to_string())
+            && err.contains("link `rack`")
+            && err.contains("meshes/rack.obj"),
         "{err}"
     );
 }

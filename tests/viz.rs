@@ -22,7 +22,10 @@ fn tripping_case_logs_plots_and_world() {
         .unwrap();
     let sink = RerunSink::with_stream(rec);
     sink.log_series("", &out).unwrap();
-    sink.log_world("", &s, &out, 10).unwrap();
+    let drawing = drawing(&s);
+    let view = sink.log_world("", &s, &drawing, &out, 10).unwrap().unwrap();
+    // A rigid coupling: no gear channels, no close-up on the pinions.
+    assert_eq!(view.gear, None);
     sink.finish().unwrap();
     let mut rows: BTreeMap<String, usize> = BTreeMap::new();
     for msg in storage.take() {
@@ -38,8 +41,9 @@ fn tripping_case_logs_plots_and_world() {
         "/plots/hook_load/analytical",
         "/plots/bha_accel/analytical",
         "/plots/top_drive_velocity/analytical",
-        "/world/carriage",
-        "/world/string",
+        "/world/rig/joints/carriage_guide",
+        "/world/rig/joints/pinion_8_joint",
+        "/world/rig/string",
     ] {
         let n = rows.get(path).copied().unwrap_or_else(|| {
             panic!("{path} missing; have {:?}", rows.keys().collect::<Vec<_>>())
@@ -50,14 +54,27 @@ fn tripping_case_logs_plots_and_world() {
             "{path}: {n} rows, {samples} samples"
         );
     }
+    // The URDF's geometry in the links' frames, as Rerun's URDF loader lays it out, and the
+    // fixed joints.
     for path in [
-        "/world/derrick",
-        "/world/rack",
-        "/world/carriage/pinion_0",
-        "/world/carriage/top_drive",
+        "/world/rig/visual_geometries/derrick/mast_leg_1",
+        "/world/rig/visual_geometries/rack/rack_teeth",
+        "/world/rig/visual_geometries/pinion_1/pinion_teeth",
+        "/world/rig/visual_geometries/top_drive/top_drive_housing",
+        "/world/rig/joints/root",
+        "/world/rig/joints/rack_mount",
     ] {
         assert!(rows.contains_key(path), "{path} missing");
     }
+}
+
+/// The rig's URDF drawing as `run` and `validate` log it.
+fn drawing(s: &Scenario) -> rackdrill::prototype::urdf_gen::RigDrawing {
+    let rig =
+        rackdrill::prototype::scenario_run::params(s, rackdrill::prototype::Fidelity::VERIFICATION)
+            .unwrap()
+            .rig;
+    rackdrill::prototype::urdf_gen::rig_drawing(&rig).unwrap()
 }
 
 /// Every chunk of a finished recording.
@@ -381,9 +398,95 @@ fn run_blueprint_and_rate() {
         "hook load and pipe-top force [N]",
         "rig",
         "events",
+        "pinions on the rack",
+        "load share per pinion [%]",
     ] {
         assert!(names.iter().any(|n| n == name), "{name} not in {names:?}");
     }
+    // The rig from its URDF moves with the record: the carriage's guide joint, one row per
+    // sample, travels what the record's carriage rolls along the rack (`top_drive_position -
+    // derrick_deflection`, the prototype's), to the f32 resolution of a 30 m coordinate
+    // (2e-6 m) times a few roundings.
+    assert_eq!(
+        times(&chunks, "/world/rig/joints/carriage_guide", "sim_time").len(),
+        251
+    );
+    let guide = temporal_floats(
+        &chunks,
+        "/world/rig/joints/carriage_guide",
+        rerun::Transform3D::descriptor_translation(),
+    );
+    let csv = dir.path().join("lr.csv");
+    let out = rackdrill_bin(&[
+        "run",
+        "assets/scenarios/load_reversal.toml",
+        "--model",
+        "prototype",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let roll = csv_roll(&csv);
+    let drawn = f64::from(guide[guide.len() - 1] - guide[2]);
+    let rolled = roll[roll.len() - 1] - roll[0];
+    assert!(
+        (drawn - rolled).abs() < 1e-5,
+        "drawn {drawn} m, rolled {rolled} m"
+    );
+    // Each tooth-force arrow lies on the line of action at the scenario's pressure angle
+    // (radial part F sin a, tangential F cos a), and the largest is the drawing's 0.3 m.
+    let s = Scenario::load(Path::new("assets/scenarios/load_reversal.toml")).unwrap();
+    let (sin_a, cos_a) = s.gear.unwrap().pressure_angle_deg.to_radians().sin_cos();
+    let v = temporal_floats(
+        &chunks,
+        "/world/rig/tooth_forces",
+        rerun::Arrows3D::descriptor_vectors(),
+    );
+    assert!(!v.is_empty());
+    let mut longest = 0.0f64;
+    for a in v.chunks_exact(3) {
+        let (x, y, z) = (f64::from(a[0]), f64::from(a[1]), f64::from(a[2]));
+        let n = (x * x + y * y + z * z).sqrt();
+        longest = longest.max(n);
+        assert!(x == 0.0 && (y / n - sin_a).abs() < 1e-6, "{a:?}");
+        assert!((z.abs() / n - cos_a).abs() < 1e-6, "{a:?}");
+    }
+    assert!((longest - 0.3).abs() < 1e-6, "{longest}");
+}
+
+/// Every f32 value of `component` (a list of fixed-size lists of f32) in the temporal rows of
+/// `entity`, flattened.
+fn temporal_floats(
+    chunks: &[Chunk],
+    entity: &str,
+    component: rerun::ComponentDescriptor,
+) -> Vec<f32> {
+    use rerun::external::arrow::array::AsArray;
+    use rerun::external::arrow::datatypes::Float32Type;
+    chunks
+        .iter()
+        .filter(|c| c.entity_path().to_string() == entity && !c.is_static())
+        .filter_map(|c| c.components().get_array(component.component))
+        .flat_map(|list| {
+            let inner = list.values().as_fixed_size_list().values().clone();
+            inner.as_primitive::<Float32Type>().values().to_vec()
+        })
+        .collect()
+}
+
+/// The carriage's roll along the rack, `top_drive_position - derrick_deflection`, of a run's CSV.
+fn csv_roll(path: &Path) -> Vec<f64> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| h.starts_with(name)).unwrap();
+    let (top, defl) = (col("top_drive_position"), col("derrick_deflection"));
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            v[top] - v[defl]
+        })
+        .collect()
 }
 
 /// `validate --case tripping_out`: one tab named after the case, its agreement table as a
@@ -412,15 +515,27 @@ fn validate_blueprint_has_the_case_tab() {
         assert!(names.iter().any(|n| n == name), "{name} not in {names:?}");
     }
     // The rig view opens on its own eye: an `EyeControls3D` property under the view's
-    // blueprint path, in the blueprint store the viewer activates.
-    let (views, eyes) = views_and_eyes(&file, "rig");
-    assert_eq!(views.len(), 1, "{views:?}");
-    assert_eq!(eyes, vec![format!("{}/EyeControls3D", views[0])]);
+    // blueprint path, in the blueprint store the viewer activates; the case's prototype runs
+    // tooth contact, so the close-up on the pinions has the other eye.
+    let (views, mut eyes) = views_and_eyes(&file, "rig");
+    let (close_up, _) = views_and_eyes(&file, "pinions on the rack");
+    assert_eq!(
+        (views.len(), close_up.len()),
+        (1, 1),
+        "{views:?} {close_up:?}"
+    );
+    let mut expected = vec![
+        format!("{}/EyeControls3D", views[0]),
+        format!("{}/EyeControls3D", close_up[0]),
+    ];
+    eyes.sort();
+    expected.sort();
+    assert_eq!(eyes, expected);
 }
 
-/// The rig view's eye frames the rig that `log_world` draws: every corner of the drawn boxes
-/// (derrick `x in [-2, 2]`, `y in [0, 4]`, `z in [0, H]`; top drive down to `y = -1.6`; string
-/// down to `z = -H / 4`), projected through a pinhole at the viewer's 55 degree vertical field
+/// The rig view's eye frames the rig that `log_world` draws from the rig URDF: every corner of
+/// its box (mast legs, rack, carriage and top drive within `x in [-2, 2]`, `y in [-3, 2.5]`,
+/// `z in [0, H]`; string down to `z = -H / 4`), projected through a pinhole at the viewer's 55 degree vertical field
 /// of view, lies inside the view's height (|y_ndc| <= 1), and the rig fills at least 80 % of
 /// it (max |y_ndc| >= 0.8: a frame that showed the rig as a dot would fail). The bound 1 is
 /// the edge of the picture; a tall box seen side on from the sphere-fitting distance fills
@@ -450,7 +565,7 @@ fn rig_frame_fits_the_drawn_rig() {
     let half = (27.5f64).to_radians().tan();
     let mut max = 0.0f64;
     for x in [-2.0, 2.0] {
-        for y in [-1.6, 4.0] {
+        for y in [-3.0, 2.5] {
             for z in [-0.25 * h, h] {
                 let v = sub([x, y, z], f.position);
                 let y_ndc = dot(v, up) / (dot(v, fwd) * half);

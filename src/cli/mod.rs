@@ -137,16 +137,22 @@ pub fn channel_specs(runs: &[crate::results::RunOutput]) -> Vec<(&str, &str)> {
     specs
 }
 
-/// Logs runs under `prefix` (series, events, and the rig in 3D when `scenario` is given),
-/// the series and the rig decimated to `rate` (Hz) when given; returns whether the rig was
-/// logged.
+/// The rig's view in a layout, when [`log_runs`] drew the rig.
+#[cfg(feature = "viz")]
+pub type WorldView = crate::viz::RigView;
+/// Nothing is drawn without the `viz` feature.
+#[cfg(not(feature = "viz"))]
+pub type WorldView = ();
+
+/// Logs runs under `prefix` (series, events, and the rig in 3D from its URDF when `scenario`
+/// is given), the series and the rig decimated to `rate` (Hz) when given.
 pub fn log_runs(
     sink: Option<&Sink>,
     prefix: &str,
     scenario: Option<&crate::scenario::Scenario>,
     runs: &[crate::results::RunOutput],
     rate: Option<f64>,
-) -> Result<bool, Error> {
+) -> Result<Option<WorldView>, Error> {
     #[cfg(feature = "viz")]
     if let Some(sink) = sink {
         use std::borrow::Cow;
@@ -167,17 +173,22 @@ pub fn log_runs(
             .iter()
             .find(|r| r.model == "prototype")
             .or(runs.first());
-        if let (Some(s), Some(run)) = (scenario, world)
-            && sink
-                .log_world(prefix, s, &logged(run), 30)
-                .map_err(viz_err)?
-        {
-            return Ok(true);
+        if let (Some(s), Some(run)) = (scenario, world) {
+            // The rig's URDF as the prototype builds it (the generated rig, or `rig.urdf`).
+            let rig = crate::prototype::scenario_run::params(
+                s,
+                crate::prototype::Fidelity::VERIFICATION,
+            )?
+            .rig;
+            let drawing = crate::prototype::urdf_gen::rig_drawing(&rig)?;
+            return sink
+                .log_world(prefix, s, &drawing, &logged(run), 30)
+                .map_err(viz_err);
         }
     }
     #[cfg(not(feature = "viz"))]
     let _ = (sink, prefix, scenario, runs, rate);
-    Ok(false)
+    Ok(None)
 }
 
 /// Flushes the sink and, for `save=FILE`, tells how to open it.

@@ -84,8 +84,7 @@ fn observe(
     #[cfg(feature = "viz")]
     if let Some(s) = &sink {
         let tabs = crate::viz::layout::run_tabs(&super::channel_specs(runs));
-        let frame = scenario.filter(|_| world).map(crate::viz::EyeFrame::rig);
-        s.send_run_blueprint("", &tabs, frame)
+        s.send_run_blueprint("", &tabs, world)
             .map_err(super::viz_err)?;
     }
     #[cfg(not(feature = "viz"))]

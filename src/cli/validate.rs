@@ -52,10 +52,7 @@ pub fn run(args: &ValidateArgs) -> CmdResult {
             let metrics: Vec<&str> = case.metrics.iter().map(|r| r.name.as_str()).collect();
             layouts.push(crate::viz::CaseLayout {
                 case: (*name).to_owned(),
-                world: scenario
-                    .as_ref()
-                    .filter(|_| world)
-                    .map(crate::viz::EyeFrame::rig),
+                world,
                 plots: crate::viz::layout::metric_plots(
                     &metrics,
                     &super::channel_specs(runs),

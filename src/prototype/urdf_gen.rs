@@ -881,6 +881,58 @@ pub fn rig_only_urdf(rig: &RigParams, s: &Scenario) -> Result<String, PrototypeE
     Ok(format!("{}{extension}{}", &text[..end], &text[end..]))
 }
 
+/// The rig as the viewer draws it (`docs/viewer.md`, "The rig from its URDF"): the rig's URDF
+/// without a drillstring, and the bytes of every mesh file it names, by the name it gives.
+#[derive(Debug, Clone)]
+pub struct RigDrawing {
+    /// The rig's links and joints (the generated rig's, or those of the file `rig.urdf` names).
+    pub robot: Robot,
+    /// `(filename as the URDF writes it, file contents)` for each mesh the robot names.
+    pub meshes: Vec<(String, Vec<u8>)>,
+    /// The gear the pinions and the rack are cut to.
+    pub gear: GearGeometry,
+}
+
+/// The drawing of `rig`: the generated rig with the meshes [`rig_meshes`] writes, or the rig of
+/// its own URDF with its mesh files read from beside it (a missing one is an error naming it).
+pub fn rig_drawing(rig: &RigParams) -> Result<RigDrawing, PrototypeError> {
+    let Some(path) = &rig.urdf else {
+        return Ok(RigDrawing {
+            robot: rig_only_robot(rig),
+            meshes: rig_meshes(rig)
+                .into_iter()
+                .map(|(name, text)| (name.to_owned(), text.into_bytes()))
+                .collect(),
+            gear: rig.gear,
+        });
+    };
+    let robot = read_robot(path)?;
+    let dir = path.parent().unwrap_or(std::path::Path::new(""));
+    let mut meshes: Vec<(String, Vec<u8>)> = Vec::new();
+    for link in &robot.links {
+        for v in &link.visual {
+            if let urdf_rs::Geometry::Mesh { filename, .. } = &v.geometry
+                && !meshes.iter().any(|(f, _)| f == filename)
+            {
+                let bytes = std::fs::read(dir.join(filename)).map_err(|e| UrdfError {
+                    file: path.clone(),
+                    kind: UrdfErrorKind::NotARig {
+                        element: "link",
+                        name: link.name.clone(),
+                        reason: format!("its mesh `{filename}` cannot be read: {e}"),
+                    },
+                })?;
+                meshes.push((filename.clone(), bytes));
+            }
+        }
+    }
+    Ok(RigDrawing {
+        robot,
+        meshes,
+        gear: rig.gear,
+    })
+}
+
 /// The meshes a rig URDF names, as `(relative path, OBJ text)`: the pinion in its gear frame and
 /// the rack in its mesh frame ([`GearGeometry::pinion_mesh`], [`GearGeometry::rack_mesh`]).
 pub fn rig_meshes(rig: &RigParams) -> Vec<(&'static str, String)> {

@@ -62,18 +62,18 @@ impl EyeFrame {
         Self { position, target }
     }
 
-    /// The eye on the rig that [`super::RerunSink::log_world`] draws for `s`: the derrick
-    /// (`x` in [-2, 2] m, `y` in [0, 4] m, `z` from the floor to the crown `H`), the carriage
-    /// and top drive in front of it (down to `y = -1.6` m) and the string down to
-    /// `STRING_SHOWN_BELOW_FLOOR H` below the floor, seen from the top drive's side (-y) and a
-    /// little from +x and above, so that carriage, pinions and rack are not hidden behind the
-    /// derrick.
+    /// The eye on the rig that [`super::RerunSink::log_world`] draws for `s` from the rig URDF
+    /// (`docs/urdf.md`, "The rig's links"): the mast legs behind the rack (`y` from -3 m to
+    /// 0), the carriage, motors and top drive in front of it (to `y = 2.5` m), `x` in [-2, 2] m,
+    /// `z` from `STRING_SHOWN_BELOW_FLOOR H` below the floor, where the drawn string ends, to
+    /// the crown `H`; seen from the top drive's side (+y), a little from +x, where the motors and
+    /// the tooth-force arrows are, and from above.
     pub fn rig(s: &Scenario) -> Self {
         let h = s.rig.derrick.height;
         let corners = (0..8).map(|k| {
             [
                 if k & 1 == 0 { -2.0 } else { 2.0 },
-                if k & 2 == 0 { -1.6 } else { 4.0 },
+                if k & 2 == 0 { -3.0 } else { 2.5 },
                 if k & 4 == 0 {
                     -STRING_SHOWN_BELOW_FLOOR * h
                 } else {
@@ -81,7 +81,7 @@ impl EyeFrame {
                 },
             ]
         });
-        Self::fitting(corners, [0.45, -1.0, 0.12])
+        Self::fitting(corners, [0.45, 1.0, 0.12])
     }
 
     fn controls(&self) -> EyeControls3D {

@@ -3,8 +3,10 @@
 //! Entity layout (time line `sim_time`, seconds):
 //! - `plots/{channel}/{model}`: every record channel as a scalar series, analytical and
 //!   prototype side by side under one quantity (`plots/hook_load/analytical`, ...);
-//! - `world/...` (Z up): derrick, rack, carriage, pinions, top drive and the top of the
-//!   string, with transforms at the output rate and segments coloured by axial force;
+//! - `world/...` (Z up): the rig from its URDF (`world/rig/visual_geometries/{link}/...` in
+//!   the links' frames, `world/rig/joints/{joint}` moving them at the output rate), the tooth
+//!   pairs' forces and the top of the string, its segments coloured by axial force ([`rig`]);
+//! - `gear/load_share`: each pinion's share of the mesh load, a bar chart;
 //! - `events`: text log of notable events (motor saturation, flank changes; [`events`]);
 //! - `cases/{case}/...`: `validate`'s cases, each as above plus its `agreement` table;
 //! - `well/...` (time line `md_mm`): the torque-and-drag well path and its series ([`well`]);
@@ -24,6 +26,8 @@ pub mod map;
 mod mode;
 pub mod rate;
 #[cfg(feature = "viz")]
+mod rig;
+#[cfg(feature = "viz")]
 mod sink;
 #[cfg(feature = "viz")]
 pub mod string3d;
@@ -38,4 +42,4 @@ pub use error::VizError;
 pub use eye::EyeFrame;
 pub use mode::RerunMode;
 #[cfg(feature = "viz")]
-pub use sink::{CaseLayout, RerunSink, TIMELINE};
+pub use sink::{CaseLayout, RerunSink, RigView, TIMELINE};

@@ -1,8 +1,8 @@
 //! The Rerun sink (feature `viz`): logs finished [`RunOutput`]s column-wise.
 
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs,
-    TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+    BarChartView, Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView,
+    Tabs, TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::{RecordingStream, TimeColumn};
 
@@ -10,6 +10,8 @@ use super::RerunMode;
 use super::error::{VizError, log_err};
 use super::eye::{self, EyeFrame, STRING_SHOWN_BELOW_FLOOR};
 use super::layout::{Plot, Tab};
+use super::rig;
+use crate::prototype::urdf_gen::{RigDrawing, names};
 use crate::results::RunOutput;
 use crate::scenario::Scenario;
 
@@ -75,7 +77,7 @@ impl RerunSink {
         &self,
         prefix: &str,
         tabs: &[Tab],
-        world: Option<EyeFrame>,
+        world: Option<RigView>,
     ) -> Result<(), VizError> {
         let mut eyes = Vec::new();
         let root = run_container(prefix, tabs, world, &mut eyes);
@@ -173,131 +175,88 @@ impl RerunSink {
         Ok(())
     }
 
-    /// Logs the rig in 3D (`{prefix}world/...`): static derrick and rack, the carriage, pinions
-    /// and top drive moving with `top_drive_position`, and the top of the string as
-    /// `segments` line segments below the top drive, each coloured by the axial force
-    /// interpolated linearly in depth from the hook load at the top to the buoyed BHA weight
-    /// at the bottom (`bha_position`). Returns `false`, logging nothing, for a record without
-    /// the rig's channels (a BHA run).
+    /// Logs the rig in 3D (`{prefix}world/...`) from its URDF `drawing` (`super::rig`): every
+    /// link's geometry in its frame, the joints moving with the record (derrick, carriage,
+    /// pinions), the tooth-pair forces and the pinions' load shares where the record has the
+    /// gear channels, and the top of the string as `segments` line segments below the top
+    /// drive, each coloured by the axial force interpolated linearly in depth from the hook
+    /// load at the top to the buoyed BHA weight at the bottom (`bha_position`). Returns
+    /// `None`, logging nothing, for a record without the rig's channels (a BHA run), else
+    /// the rig's view.
     pub fn log_world(
         &self,
         prefix: &str,
         s: &Scenario,
+        drawing: &RigDrawing,
         out: &RunOutput,
         segments: usize,
-    ) -> Result<bool, VizError> {
+    ) -> Result<Option<RigView>, VizError> {
         let r = &out.record;
         let (Some(top), Some(hook)) = (r.get("top_drive_position"), r.get("hook_load")) else {
-            return Ok(false);
+            return Ok(None);
         };
         let bha = r.get("bha_position").unwrap_or(top);
-        let h = s.rig.derrick.height;
-        let rp = s.rig.pitch_radius;
-        let w = |p: &str| format!("{prefix}world/{p}");
         self.rec
             .log_static(
                 format!("{prefix}world").as_str(),
                 &rerun::ViewCoordinates::RIGHT_HAND_Z_UP(),
             )
             .map_err(log_err)?;
-        let static_box = |path: String, center: [f32; 3], half: [f32; 3], color: [u8; 3]| {
-            self.rec
-                .log_static(
-                    path.as_str(),
-                    &rerun::Boxes3D::from_centers_and_half_sizes([center], [half])
-                        .with_colors([rerun::Color::from_rgb(color[0], color[1], color[2])]),
-                )
-                .map_err(log_err)
-        };
-        let hf = h as f32;
-        static_box(
-            w("derrick"),
-            [0.0, 2.0, hf / 2.0],
-            [2.0, 2.0, hf / 2.0],
-            [120, 120, 120],
-        )?;
-        static_box(
-            w("rack"),
-            [0.0, 0.3, hf / 2.0],
-            [0.1, 0.05, hf / 2.0],
-            [200, 160, 60],
-        )?;
-        // The top drive's drawn height is z0 + upward displacement, with z0 chosen so that its
-        // highest point of the run is at 0.8 H (a tripping run climbs tens of metres and would
-        // leave the derrick otherwise), but never below 3 m, the top drive's drawn height.
-        let highest = top.iter().fold(0.0f64, |m, v| m.max(*v));
-        let z0 = (0.8 * h - highest).max(3.0);
-        let times = || TimeColumn::new_duration_secs(TIMELINE, r.time.iter().copied());
-        let carriage = rerun::Transform3D::update_fields()
-            .with_many_translation(top.iter().map(|s| [0.0f32, 0.0, (z0 + s) as f32]))
-            .columns_of_unit_batches()
-            .map_err(log_err)?;
-        static_box(
-            w("carriage/top_drive"),
-            [0.0, -0.8, -1.5],
-            [0.8, 0.8, 1.5],
-            [200, 60, 60],
-        )?;
-        self.rec
-            .send_columns(w("carriage").as_str(), [times()], carriage)
-            .map_err(log_err)?;
-        for k in 0..s.rig.pinions {
-            let path = w(&format!("carriage/pinion_{k}"));
-            let dz = -(f64::from(k) * 2.5 * rp) as f32;
-            let spin = rerun::Transform3D::update_fields()
-                .with_many_translation(top.iter().map(|_| [0.0f32, 0.3 - rp as f32, dz]))
-                .with_many_rotation_axis_angle(top.iter().map(|s| {
-                    rerun::RotationAxisAngle::new(
-                        [1.0f32, 0.0, 0.0],
-                        rerun::Angle::from_radians((s / rp) as f32),
-                    )
-                }))
-                .columns_of_unit_batches()
-                .map_err(log_err)?;
-            self.rec
-                .log_static(
-                    path.as_str(),
-                    &rerun::Boxes3D::from_half_sizes([[0.05f32, rp as f32, rp as f32]])
-                        .with_colors([rerun::Color::from_rgb(90, 90, 200)]),
-                )
-                .map_err(log_err)?;
-            self.rec
-                .send_columns(path.as_str(), [times()], spin)
-                .map_err(log_err)?;
-        }
+        rig::log_geometry(&self.rec, prefix, drawing)?;
+        let motion = rig::Motion::of(r, &drawing.robot, top);
+        rig::log_joints(&self.rec, prefix, drawing, &motion, TIMELINE, &r.time)?;
+        let gear = rig::log_tooth_loads(&self.rec, prefix, drawing, r, TIMELINE)?;
+        // The string in the top drive's frame, from its origin down to the BHA, cut at
+        // `STRING_SHOWN_BELOW_FLOOR` derrick heights below the floor.
+        let td = rig::link_height(&drawing.robot, names::TOP_DRIVE, &motion);
+        let z_cut = -STRING_SHOWN_BELOW_FLOOR * s.rig.derrick.height;
         let length = s.drillstring.length;
         let n = segments.max(1);
         let bottom_load = s.drillstring.bha_mass
             * s.simulation.gravity
             * (1.0 - s.mud.density / s.drillstring.density);
         let f_max = hook.iter().fold(bottom_load, |m, v| m.max(v.abs()));
-        // Only the top of the string is drawn (`STRING_SHOWN_BELOW_FLOOR`).
-        let z_cut = -STRING_SHOWN_BELOW_FLOOR * h;
         let mut strips = Vec::with_capacity(r.len() * n);
         let mut colors = Vec::with_capacity(r.len() * n);
         for k in 0..r.len() {
-            let (zt, zb) = (z0 + top[k] - 3.0, z0 - 3.0 - length + bha[k]);
-            let shown = zb.max(z_cut);
+            let zb = bha[k] - top[k] - length;
+            let shown = zb.max(z_cut - td[k]).min(0.0);
             for i in 0..n {
                 let (a, b) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
-                let za = zt + a * (shown - zt);
-                let zb2 = zt + b * (shown - zt);
-                strips.push(vec![[0.0f32, -0.8, za as f32], [0.0f32, -0.8, zb2 as f32]]);
+                let (za, zb2) = (a * shown, b * shown);
+                strips.push(vec![[0.0f32, 0.0, za as f32], [0.0f32, 0.0, zb2 as f32]]);
                 // The axial force at the segment's middle, linear in depth along the whole
                 // string from the hook load to the buoyed BHA weight.
-                let depth = (zt - 0.5 * (za + zb2)) / (zt - zb);
+                let depth = -0.5 * (za + zb2) / -zb;
                 let force = hook[k] + (bottom_load - hook[k]) * depth;
                 colors.push(force_color(force / f_max));
             }
         }
+        let path = format!("{prefix}world/rig/string");
+        self.rec
+            .log_static(
+                path.as_str(),
+                &rerun::CoordinateFrame::new(rig::frame(prefix, names::TOP_DRIVE)),
+            )
+            .map_err(log_err)?;
         let string = rerun::LineStrips3D::new(strips)
             .with_colors(colors)
             .columns(std::iter::repeat_n(n, r.len()))
             .map_err(log_err)?;
         self.rec
-            .send_columns(w("string").as_str(), [times()], string)
+            .send_columns(
+                path.as_str(),
+                [TimeColumn::new_duration_secs(
+                    TIMELINE,
+                    r.time.iter().copied(),
+                )],
+                string,
+            )
             .map_err(log_err)?;
-        Ok(true)
+        Ok(Some(RigView {
+            eye: EyeFrame::rig(s),
+            gear,
+        }))
     }
 
     /// Logs a text event at time `t`.
@@ -366,26 +325,59 @@ pub(super) fn with_panels(bp: Blueprint, timeline: &str) -> Blueprint {
 pub struct CaseLayout {
     /// Case name (entities under `cases/{case}/`).
     pub case: String,
-    /// The camera of the case's 3D rig, when the case logged one.
-    pub world: Option<EyeFrame>,
+    /// The case's 3D rig, when the case logged one.
+    pub world: Option<RigView>,
     /// One plot per compared signal.
     pub plots: Vec<Plot>,
 }
 
-/// The 3D view of the rig under `prefix`, its eye at `frame` (pushed onto `eyes` for
-/// [`eye::send`]).
+/// The 3D view of the rig under `prefix`, its eye at `world.eye`, and with a gear, a close-up
+/// on the pinions that rides with the carriage (the view's origin is the tooth-force arrows'
+/// entity, in the carriage's frame; the mast legs left out) beside a bar chart of the pinions' load shares. The eyes
+/// are pushed onto `eyes` for [`eye::send`].
 fn rig_view(
     prefix: &str,
-    frame: EyeFrame,
+    world: RigView,
     eyes: &mut Vec<(rerun::EntityPath, EyeFrame)>,
 ) -> ContainerLike {
     let view: ContainerLike = Spatial3DView::new("rig")
         .with_origin(format!("{prefix}world"))
         .into();
     if let Some(path) = eye::view_path(&view) {
-        eyes.push((path, frame));
+        eyes.push((path, world.eye));
     }
-    view
+    let Some(gear_eye) = world.gear else {
+        return view;
+    };
+    let pinions: ContainerLike = Spatial3DView::new("pinions on the rack")
+        .with_origin(format!("{prefix}world/rig/tooth_forces"))
+        .with_contents([
+            format!("+ /{prefix}world/**"),
+            format!(
+                "- /{prefix}world/rig/visual_geometries/{}/**",
+                names::DERRICK
+            ),
+        ])
+        .into();
+    if let Some(path) = eye::view_path(&pinions) {
+        eyes.push((path, gear_eye));
+    }
+    let bars = BarChartView::new("load share per pinion [%]")
+        .with_origin(format!("{prefix}gear/load_share"))
+        .into();
+    Horizontal::new([view, pinions, bars])
+        .with_column_shares([1.0, 1.2, 0.8])
+        .into()
+}
+
+/// What a layout's 3D rig shows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigView {
+    /// The camera on the whole rig (world frame).
+    pub eye: EyeFrame,
+    /// With a compliant coupling's gear channels: the camera of the close-up on the pinions
+    /// (carriage frame).
+    pub gear: Option<EyeFrame>,
 }
 
 /// A grid of `plots`, each overlaying every model's series of its channels under `prefix`.
@@ -407,7 +399,7 @@ fn plot_grid(prefix: &str, plots: &[Plot]) -> Grid {
 pub(super) fn run_container(
     prefix: &str,
     tabs: &[Tab],
-    world: Option<EyeFrame>,
+    world: Option<RigView>,
     eyes: &mut Vec<(rerun::EntityPath, EyeFrame)>,
 ) -> ContainerLike {
     let tabs: ContainerLike = Tabs::new(
