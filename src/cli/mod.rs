@@ -173,7 +173,10 @@ pub fn log_runs(
             .iter()
             .find(|r| r.model == "prototype")
             .or(runs.first());
-        if let (Some(s), Some(run)) = (scenario, world) {
+        // A record without the rig's channels (a BHA run) has no rig to draw.
+        if let (Some(s), Some(run)) = (scenario, world)
+            && run.record.get("top_drive_position").is_some()
+        {
             // The rig's URDF as the prototype builds it (the generated rig, or `rig.urdf`).
             let rig = crate::prototype::scenario_run::params(
                 s,

@@ -235,10 +235,11 @@ pub(super) fn log_geometry(
 }
 
 /// Logs one `Transform3D` per joint under `{prefix}world/rig/joints/{joint}`, from its parent
-/// link's frame to its child's: the carriage guide, the pinions and the derrick along the run's
-/// `times` on `timeline` (the pinion angles `x / r` that keep each pinion in its tooth space at its place `x`
-/// on the rack, the transmission error of a few micro-radians left out), every other joint
-/// statically at its origin; and the root link's frame tied to the view's entity
+/// link's frame to its child's (URDF: the child's pose is the joint's origin, then its motion
+/// along or about its axis): the carriage guide, the pinions and the derrick along the run's
+/// `times` on `timeline` (each pinion at `x / r`, which keeps it in its tooth space at its
+/// place `x` on the rack; the transmission error of a few micro-radians left out), every other
+/// joint statically at its origin; and the root link's frame tied to the view's entity
 /// `{prefix}world`.
 pub(super) fn log_joints(
     rec: &RecordingStream,
@@ -360,6 +361,7 @@ pub(super) fn log_tooth_loads(
     let Some(forces) = (1..=offsets.len())
         .map(|k| series("mesh_force", k))
         .collect::<Option<Vec<_>>>()
+        .filter(|f| !f.is_empty())
     else {
         return Ok(None);
     };

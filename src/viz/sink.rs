@@ -227,7 +227,7 @@ impl RerunSink {
                 strips.push(vec![[0.0f32, 0.0, za as f32], [0.0f32, 0.0, zb2 as f32]]);
                 // The axial force at the segment's middle, linear in depth along the whole
                 // string from the hook load to the buoyed BHA weight.
-                let depth = -0.5 * (za + zb2) / -zb;
+                let depth = 0.5 * (za + zb2) / zb;
                 let force = hook[k] + (bottom_load - hook[k]) * depth;
                 colors.push(force_color(force / f_max));
             }
