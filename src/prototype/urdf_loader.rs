@@ -203,7 +203,7 @@ fn finite(
 }
 
 /// URDF `<origin xyz rpy>`: `R = Rz(yaw) Ry(pitch) Rx(roll)` (URDF spec, "origin").
-fn pose_of(p: &urdf_rs::Pose) -> Pose {
+pub fn pose_of(p: &urdf_rs::Pose) -> Pose {
     let [r, pi, y] = p.rpy.0;
     Pose::from_parts(
         DVec3::from_array(p.xyz.0),

@@ -8,13 +8,14 @@
 //! The Rust SDK of this build has no data loaders (`docs/urdf.md`, "Viewing"), so the sink
 //! logs the URDF's geometry itself, from the drawing's parsed robot and mesh bytes.
 
-use rapier3d_f64::glamx::{DQuat, DVec3, EulerRot};
+use rapier3d_f64::glamx::{DQuat, DVec3};
 use rerun::{RecordingStream, TimeColumn};
 use urdf_rs::{Geometry, JointType, Robot};
 
 use super::error::{VizError, log_err};
 use super::eye::EyeFrame;
 use crate::prototype::urdf_gen::{RigDrawing, names};
+use crate::prototype::urdf_loader::pose_of;
 use crate::results::Record;
 
 /// Length of the arrow of the largest tooth normal force of the run (m): under half the
@@ -31,15 +32,10 @@ pub(super) fn frame(prefix: &str, link: &str) -> String {
     format!("{prefix}{link}")
 }
 
-/// A URDF `<origin>` as a translation and a rotation, `R = Rz(yaw) Ry(pitch) Rx(roll)`
-/// (URDF's fixed-axis roll, pitch, yaw).
+/// A URDF `<origin>` as a translation and a rotation (the loader's [`pose_of`]).
 fn origin(o: &urdf_rs::Pose) -> (DVec3, DQuat) {
-    let [x, y, z] = *o.xyz;
-    let [roll, pitch, yaw] = *o.rpy;
-    (
-        DVec3::new(x, y, z),
-        DQuat::from_euler(EulerRot::ZYX, yaw, pitch, roll),
-    )
+    let p = pose_of(o);
+    (p.translation, p.rotation)
 }
 
 fn f32s(v: DVec3) -> [f32; 3] {
@@ -61,6 +57,8 @@ pub(super) struct Motion {
     /// Where along the rack's teeth the guide's zero lies (m): the pinion at guide coordinate
     /// `q` and offset `z` on the carriage is at `q + z - rack_zero` from the rack's mesh frame.
     rack_zero: f64,
+    /// Each pinion joint's offset along the guide on the carriage (m), pinion 1 first.
+    pinions: Vec<f64>,
 }
 
 impl Motion {
@@ -79,8 +77,8 @@ impl Motion {
             .find(|l| l.name == names::RACK)
             .and_then(|l| l.visual.first())
             .map_or(guide_z, |v| v.origin.xyz[2]);
-        let offsets = pinion_offsets(robot);
-        let span = offsets.last().copied().unwrap_or(0.0) - offsets.first().copied().unwrap_or(0.0);
+        let pinions = pinion_offsets(robot);
+        let span = pinions.last().copied().unwrap_or(0.0) - pinions.first().copied().unwrap_or(0.0);
         let (lo, hi) = roll
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
@@ -93,6 +91,7 @@ impl Motion {
             derrick,
             guide: roll.iter().map(|s| s - shift + centre).collect(),
             rack_zero: rack_z - guide_z,
+            pinions,
         }
     }
 }
@@ -263,7 +262,7 @@ pub(super) fn log_joints(
             .with_child_frame(frame(prefix, root)),
     )
     .map_err(log_err)?;
-    let offsets = pinion_offsets(robot);
+    let offsets = &m.pinions;
     for j in &robot.joints {
         let path = format!("{prefix}world/rig/joints/{}", j.name);
         let (t0, q0) = origin(&j.origin);
@@ -353,10 +352,11 @@ pub(super) fn log_tooth_loads(
     rec: &RecordingStream,
     prefix: &str,
     d: &RigDrawing,
+    m: &Motion,
     r: &Record,
     timeline: &'static str,
 ) -> Result<Option<EyeFrame>, VizError> {
-    let offsets = pinion_offsets(&d.robot);
+    let offsets = &m.pinions;
     let series = |name: &str, k: usize| r.get(&format!("{name}_{k}"));
     let Some(forces) = (1..=offsets.len())
         .map(|k| series("mesh_force", k))

@@ -205,7 +205,7 @@ impl RerunSink {
         rig::log_geometry(&self.rec, prefix, drawing)?;
         let motion = rig::Motion::of(r, &drawing.robot, top);
         rig::log_joints(&self.rec, prefix, drawing, &motion, TIMELINE, &r.time)?;
-        let gear = rig::log_tooth_loads(&self.rec, prefix, drawing, r, TIMELINE)?;
+        let gear = rig::log_tooth_loads(&self.rec, prefix, drawing, &motion, r, TIMELINE)?;
         // The string in the top drive's frame, from its origin down to the BHA, cut at
         // `STRING_SHOWN_BELOW_FLOOR` derrick heights below the floor.
         let td = rig::link_height(&drawing.robot, names::TOP_DRIVE, &motion);
