@@ -1,7 +1,8 @@
 //! Cost of the gear coupling per substep for the 8 pinions of the reference rig (`docs/gears.md`,
 //! "Cost in the prototype": at most a factor 2 on the n = 300 tripping prototype). Reported per substep, in microseconds;
-//! with the floor under the rapier rig's step: its world's step alone, the same bodies on impulse joints, an empty
-//! world (`docs/decisions.md`, "The gear subsystem runs on rapier bodies and joints from the URDF").
+//! with the floor under the rapier rig's step: its multibody step alone, its world's step through rapier's pipeline,
+//! the same bodies on impulse joints, an empty world (`docs/decisions.md`, "The rig's multibody is stepped through
+//! rapier's multibody API").
 
 use std::f64::consts::PI;
 
@@ -92,10 +93,14 @@ fn rig_step(c: &mut Criterion) {
     c.bench_function("tooth_contact_8_pinions_rapier_rig_step", |b| {
         b.iter(|| rig.step().unwrap())
     });
-    // The floor under the rig's step: rapier's `PhysicsWorld::step` alone, on the rig's world
-    // (no mesh forces evaluated; the forces of one rig step applied, rapier keeps them, so the
-    // bodies stay awake) and on an empty world with the rig's integration parameters.
+    // The floor under the rig's step: the rig's own multibody step alone (`RapierRig::integrate`),
+    // and rapier's `PhysicsWorld::step` alone, on the rig's world (no mesh forces evaluated; the
+    // forces of one rig step applied, rapier keeps them, so the bodies stay awake) and on an
+    // empty world with the rig's integration parameters.
     rig.step().unwrap();
+    c.bench_function("rapier_rig_multibody_step_alone", |b| {
+        b.iter(|| rig.integrate())
+    });
     c.bench_function("rapier_rig_world_step_alone", |b| {
         b.iter(|| rig.world.step())
     });

@@ -568,11 +568,12 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
 /// The hand-integrated gear subsystem (`PlanarRig`, the prototype's) against the rapier
 /// multibody rig: two pinions on a free carriage driven from rest by a constant torque through
 /// the backlash into contact and on for 0.1 s (four tooth periods, with the impacts of taking
-/// up the backlash). Both are symplectic Euler on the same forces, but rapier's first step
-/// applies no external force to the multibody and its pinion rates then trail by a relative
-/// 1e-5 (measured on a free pinion): O(h) differences, which the impacts amplify. So the check
-/// is on the motion, not on instantaneous impact forces: final travel within 1e-4 (measured
-/// 2.3e-5), final velocity within 5e-3 (measured 1.0e-3, the phase of the mesh vibration).
+/// up the backlash). Both are symplectic Euler on the same forces and differ by the order of the
+/// floating-point operations and by the poses the mesh forces are evaluated at (rapier's forward
+/// kinematics against the closed form), which the impacts amplify: final travel and velocity
+/// within 1e-6 (measured 1.9e-8 and 2.6e-8). Stepped through rapier's pipeline, the rapier rig
+/// was 2.3e-5 and 1.0e-3 off: the pipeline leaves its bodies the velocity of the step's start,
+/// and rapier gives every angular multibody freedom a damping of 0.1 N m s/rad (`gear::rig`).
 /// The pair cache against fresh queries on the same run: 1e-8 m (measured 5.6e-9) and 1e-3 of
 /// the peak force (measured 1.5e-4: the re-queried corner phases carry EPA's tolerance).
 #[test]
@@ -621,7 +622,7 @@ fn planar_rig_reproduces_the_rapier_rig() {
         "against rapier: travel {ex:.2e}, velocity {ev:.2e}; cache: {dx} m, {df} N of {peak} N"
     );
     assert!(peak > torque / g.pitch_radius());
-    assert!(ex < 1e-4 && ev < 5e-3, "{ex} {ev}");
+    assert!(ex < 1e-6 && ev < 1e-6, "{ex} {ev}");
     assert!(dx < 1e-8, "{dx} m");
     assert!(df < 1e-3 * peak, "{df} N");
 }
@@ -758,4 +759,40 @@ fn iso6336_critical_section_matches_the_hobbed_fillet() {
         "Y_F {}, Y_S {}, s_Fn {} m, h_Fe {} m, rho_F {} m",
         f.form_factor, f.stress_correction, f.chord, f.bending_arm, f.fillet_radius
     );
+}
+
+/// The rig's step through rapier's multibody API (`gear::rig`, module doc) against symplectic
+/// Euler in closed form: a pinion driven by a constant torque `T` in its backlash, on a carriage
+/// pushed by a constant force `F` (the pinion's centre of mass on its axis, so the two do not
+/// couple). After `n` steps `v_n = n h a` and `x_n = h^2 a n (n + 1) / 2`, with `a = T / J` for
+/// the pinion and `F / (m_c + m_p)` for the carriage: rapier's mass matrix, the Jacobians and the
+/// scheme, to 1e-12 (arithmetic only). The bodies' velocities are the step's end velocities.
+#[test]
+fn multibody_step_is_symplectic_euler_in_closed_form() {
+    let g = GearGeometry::reference();
+    let (mc, mp, j, h) = (4000.0, 200.0, 6.25, 1e-4);
+    let mut r = rig(tooth_mesh(g, 2.8e9), 1, Carriage::Free { mass: mc });
+    let (torque, force) = (2e4, 1e4);
+    r.torques[0] = torque;
+    r.carriage_force = force;
+    let (ap, ac) = (torque / j, force / (mc + mp));
+    for n in 1..=5 {
+        r.step().unwrap();
+        assert_eq!(r.loads[0].pairs(), 0, "the pinion touched a flank");
+        let n = f64::from(n);
+        let close = |got: f64, want: f64| (got - want).abs() <= 1e-12 * want.abs();
+        assert!(close(r.pinion_rate(0), n * h * ap), "{}", r.pinion_rate(0));
+        assert!(
+            close(r.carriage_velocity(), n * h * ac),
+            "{}",
+            r.carriage_velocity()
+        );
+        let x = h * h * n * (n + 1.0) / 2.0;
+        assert!(close(r.pinion_angle(0), x * ap), "{}", r.pinion_angle(0));
+        assert!(
+            close(r.carriage_travel(), x * ac),
+            "{}",
+            r.carriage_travel()
+        );
+    }
 }

@@ -9,8 +9,23 @@
 //! turned by `(X mod p) / r`, so that every pinion starts centred in a rack tooth space.
 //! Each substep: the mesh forces are evaluated from the current poses and velocities and applied
 //! to the pinions (the rack is fixed, its reactions are reported, not applied), with the motor
-//! torques and the external carriage force; then rapier takes one step.
+//! torques and the external carriage force; then the multibody takes one step of symplectic
+//! Euler through rapier's multibody API ([`RapierRig::integrate`]).
+//!
+//! Why not `PhysicsWorld::step`: the pipeline's step of these 10 bodies costs 57 to 81 us
+//! (release), most of it the mass matrix (with its Coriolis workspace) built and factorised again
+//! and solver scaffolding for constraints the rig does not have; the mesh needs about 9 300 such
+//! steps per simulated second (`docs/decisions.md`, "The rig's multibody is stepped through
+//! rapier's multibody API"). The rig's configuration space is flat: the carriage translates along
+//! one axis, every pinion is a rotor symmetric about its axis and turns about it, the root is
+//! fixed. So its mass matrix is constant and its Coriolis and gyroscopic terms are zero, and one
+//! step of rapier's multibody (reduced coordinates, rapier's
+//! `Multibody::update_acceleration` and `integrate`) is `v <- v + h M^-1 sum_i J_i^T w_i`,
+//! `q <- q + h v`, with `J_i` rapier's body Jacobians and `M` rapier's factorised mass matrix
+//! (taken once, from one pipeline step at rest). `tests/gear.rs` checks the step against
+//! symplectic Euler in closed form, and the planar rig against this rig.
 
+use nalgebra::{DVector, Dyn, LU, Vector6};
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
@@ -118,6 +133,106 @@ pub struct RapierRig {
     pub time: f64,
     /// Tooth-pair cache of `tooth_contact` (`None`: the pairs are queried every step).
     cache: Option<CacheLimits>,
+    /// The multibody's stepper (module doc).
+    stepper: Stepper,
+}
+
+/// The rig's multibody stepped through rapier's multibody API (module doc).
+struct Stepper {
+    /// The multibody of the rack, the carriage and the pinions.
+    multibody: MultibodyIndex,
+    /// rapier's LU factors of the constant mass matrix in the joint coordinates.
+    mass: LU<f64, Dyn, Dyn>,
+    /// Generalized force, then generalized acceleration.
+    work: DVector<f64>,
+    /// Displacement of the joint coordinates over the step.
+    displacement: Vec<f64>,
+}
+
+impl Stepper {
+    /// Takes rapier's mass matrix of the multibody `link` belongs to, which must hold all
+    /// `links` bodies of the rig, from one pipeline step of `world`, which must be at rest and
+    /// unloaded (so that the step moves nothing).
+    fn new(
+        world: &mut PhysicsWorld,
+        link: RigidBodyHandle,
+        links: usize,
+    ) -> Result<Self, GearError> {
+        let multibody = world
+            .multibody_joints
+            .rigid_body_link(link)
+            .ok_or(GearError::Geometry {
+                field: "coupling",
+                reason: "the pinion is on no rapier multibody".into(),
+            })?
+            .multibody;
+        let mb = world
+            .multibody_joints
+            .get_multibody_mut(multibody)
+            .expect("the index was just read");
+        if mb.num_links() != links {
+            return Err(GearError::Geometry {
+                field: "coupling",
+                reason: format!(
+                    "rapier made a multibody of {} of the rig's {links} bodies",
+                    mb.num_links()
+                ),
+            });
+        }
+        // rapier gives every angular freedom of a multibody joint a damping of 0.1 N m s/rad
+        // (`MultibodyJoint::default_damping`), implicit in its mass matrix; the rig's joints are
+        // exact and frictionless, so every damping in the rig is the mesh's.
+        mb.damping_mut().fill(0.0);
+        world.step();
+        let mb = world
+            .multibody_joints
+            .get_multibody(multibody)
+            .expect("the index was just read");
+        let n = mb.ndofs();
+        Ok(Self {
+            multibody,
+            mass: mb.inv_augmented_mass().clone(),
+            work: DVector::zeros(n),
+            displacement: vec![0.0; n],
+        })
+    }
+
+    /// One step `h` (module doc): the generalized force `sum_i J_i^T [f_i; t_i]` of the bodies'
+    /// user forces and torques (about their centres of mass), `v <- v + h M^-1 Q`,
+    /// `q <- q + h v`, rapier's forward kinematics, then each body's velocity `J_i v`.
+    fn step(&mut self, world: &mut PhysicsWorld, h: f64) {
+        let bodies = &mut world.bodies;
+        let mb = world
+            .multibody_joints
+            .get_multibody_mut(self.multibody)
+            .expect("built with the rig");
+        self.work.fill(0.0);
+        for (i, link) in mb.links().enumerate() {
+            let rb = &bodies[link.rigid_body_handle()];
+            let (f, t) = (rb.user_force(), rb.user_torque());
+            let wrench = Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
+            self.work.gemv_tr(1.0, mb.body_jacobian(i), &wrench, 1.0);
+        }
+        self.mass.solve_mut(&mut self.work);
+        mb.generalized_velocity_mut().axpy(h, &self.work, 1.0);
+        for (d, v) in self
+            .displacement
+            .iter_mut()
+            .zip(mb.generalized_velocity().iter())
+        {
+            *d = h * v;
+        }
+        mb.apply_displacements(&self.displacement);
+        mb.forward_kinematics(bodies, false);
+        mb.update_rigid_bodies(bodies, false);
+        // The root (the fixed rack) does not move.
+        for (i, link) in mb.links().enumerate().skip(1) {
+            let v = mb.body_jacobian(i) * mb.generalized_velocity();
+            let rb = &mut bodies[link.rigid_body_handle()];
+            rb.set_linvel(Vector::new(v[0], v[1], v[2]), false);
+            rb.set_angvel(Vector::new(v[3], v[4], v[5]), false);
+        }
+    }
 }
 
 /// `x` wrapped to `(-p/2, p/2]`: the offset from the nearest whole pitch (m).
@@ -156,8 +271,11 @@ impl RapierRig {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
         world.integration_parameters.dt = spec.substep;
-        // One solver pass per step: the mesh forces are re-evaluated every rapier step (with the
-        // default 4 internal substeps they would be held over 4 position updates).
+        // rapier's pipeline steps this world once, at rest, for the mass matrix (`Stepper::new`);
+        // the settings are those of the one-pass step the rig takes (module doc), against which
+        // `benches/gear.rs` times the pipeline. One solver pass per step: the mesh forces are
+        // re-evaluated every step (with the default 4 internal substeps they would be held over 4
+        // position updates).
         world.integration_parameters.num_solver_iterations = 1;
         // No colliders (the tooth contact is computed with parry and applied as forces), so
         // continuous collision detection has nothing to do; `max_ccd_substeps = 0` is rapier's
@@ -225,6 +343,11 @@ impl RapierRig {
             pinions.push(h);
         }
         let n = spec.pinions;
+        let first = *pinions.first().ok_or(GearError::Geometry {
+            field: "pinions",
+            reason: "a rig needs at least one pinion".into(),
+        })?;
+        let stepper = Stepper::new(&mut world, first, 1 + usize::from(carriage.is_some()) + n)?;
         Ok(RapierRig {
             spec,
             world,
@@ -236,6 +359,7 @@ impl RapierRig {
             carriage_force: 0.0,
             time: 0.0,
             cache: None,
+            stepper,
         })
     }
 
@@ -261,11 +385,35 @@ impl RapierRig {
         }
     }
 
-    /// One substep: mesh forces, motor torques, carriage force, then the rapier step.
+    /// One substep: mesh forces, motor torques, carriage force ([`Self::apply_loads`]), then
+    /// one step of the multibody ([`Self::integrate`]).
     ///
     /// Source: rapier's symplectic Euler on the multibody (the cross-check of
     /// [`super::planar_rig`], `docs/gears.md`, "Verification").
     pub fn step(&mut self) -> Result<(), GearError> {
+        self.apply_loads();
+        self.integrate();
+        self.time += self.spec.substep;
+        let (s, theta) = (self.carriage_travel(), self.pinion_angle(0));
+        if !(s.is_finite() && theta.is_finite()) {
+            return Err(GearError::Unstable {
+                time: self.time,
+                state: format!("carriage travel {s} m, pinion 0 angle {theta} rad"),
+            });
+        }
+        Ok(())
+    }
+
+    /// Advances the multibody one substep under the bodies' forces and torques, through
+    /// rapier's multibody API (module doc). `self.world.step()` takes the same step through
+    /// rapier's pipeline.
+    pub fn integrate(&mut self) {
+        self.stepper.step(&mut self.world, self.spec.substep);
+    }
+
+    /// Evaluates the meshes and sets every body's force and torque: the mesh forces, the motor
+    /// torques and the carriage force.
+    pub fn apply_loads(&mut self) {
         self.evaluate_meshes();
         for (k, &h) in self.pinions.iter().enumerate() {
             let rb = &mut self.world.bodies[h];
@@ -285,16 +433,6 @@ impl RapierRig {
             rb.reset_forces(false);
             rb.add_force(Vector::new(self.carriage_force, 0.0, 0.0), true);
         }
-        self.world.step();
-        self.time += self.spec.substep;
-        let (s, theta) = (self.carriage_travel(), self.pinion_angle(0));
-        if !(s.is_finite() && theta.is_finite()) {
-            return Err(GearError::Unstable {
-                time: self.time,
-                state: format!("carriage travel {s} m, pinion 0 angle {theta} rad"),
-            });
-        }
-        Ok(())
     }
 
     /// Carriage travel along X from its start (m); 0 when held.
