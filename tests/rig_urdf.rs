@@ -124,6 +124,20 @@ fn scenario_naming(dir: &Path, file: &Path) -> std::path::PathBuf {
     })
 }
 
+/// Writes the URDF `text` to `dir/name` with the three-pinion rig's meshes beside it, as a rig
+/// of one's own is kept; returns its path.
+fn own_rig(dir: &Path, name: &str, text: &str) -> std::path::PathBuf {
+    let meshes = root().join("urdf/three_pinions/meshes");
+    std::fs::create_dir_all(dir.join("meshes")).unwrap();
+    for entry in std::fs::read_dir(&meshes).unwrap() {
+        let from = entry.unwrap().path();
+        std::fs::copy(&from, dir.join("meshes").join(from.file_name().unwrap())).unwrap();
+    }
+    let file = dir.join(name);
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
 fn fails_naming(path: &Path, key: &str, words: &str) {
     let out = rackdrill(&["run", path.to_str().unwrap(), "--model", "analytical"]);
     let err = String::from_utf8_lossy(&out.stderr);
@@ -158,8 +172,7 @@ fn a_bad_rig_urdf_is_an_input_error() {
             "not a finite number",
         ),
     ] {
-        let file = dir.path().join(name);
-        std::fs::write(&file, text).unwrap();
+        let file = own_rig(dir.path(), name, &text);
         let s = scenario_naming(dir.path(), &file);
         fails_naming(&s, "rig.urdf", words);
     }
@@ -176,8 +189,7 @@ fn a_rig_the_gear_subsystem_cannot_take_names_the_joint() {
     let at = urdf.find("<link name=\"pinion_3\">").unwrap();
     let heavy =
         urdf[..at].to_owned() + &urdf[at..].replacen("<mass value=\"349.", "<mass value=\"359.", 1);
-    let file = dir.path().join("heavy.urdf");
-    std::fs::write(&file, heavy).unwrap();
+    let file = own_rig(dir.path(), "heavy.urdf", &heavy);
     let s = scenario_naming(dir.path(), &file);
     let s = s.to_str().unwrap();
     let rigid = rackdrill(&["run", s, "--model", "prototype", "--duration", "1"]);
@@ -207,8 +219,9 @@ fn a_rig_the_gear_subsystem_cannot_take_names_the_joint() {
 }
 
 /// The viewer's drawing of a rig of one's own is the file's: its links and the bytes of the
-/// meshes beside it, byte for byte; a mesh that is not there is an input error naming the URDF
-/// file, the link and the mesh, and `run --rerun` exits 2 with it.
+/// meshes beside it, byte for byte. A mesh that is not there is an input error of the scenario's
+/// load naming the URDF file, the link and the mesh: `run` exits 2 with it before it runs,
+/// with the analytical model, the prototype, or a recording to save.
 #[test]
 fn the_drawing_of_an_own_rig_is_the_files() {
     let s = Scenario::load(&root().join(SCENARIO)).unwrap();
@@ -232,20 +245,24 @@ fn the_drawing_of_an_own_rig_is_the_files() {
     let lone = tmp.path().join("rig.urdf");
     std::fs::copy(dir.join("rig.urdf"), &lone).unwrap();
     let path = scenario_naming(tmp.path(), &lone);
-    let out = rackdrill(&[
-        "run",
-        path.to_str().unwrap(),
-        "--duration",
-        "0.1",
-        "--rerun",
-        &format!("save={}", tmp.path().join("r.rrd").display()),
-    ]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains(&lone.display().to_string())
-            && err.contains("link `rack`")
-            && err.contains("meshes/rack.obj"),
-        "{err}"
-    );
+    let save = format!("save={}", tmp.path().join("r.rrd").display());
+    let scenario = path.to_str().unwrap();
+    for extra in [
+        &[][..],
+        &["--model", "prototype"][..],
+        &["--rerun", save.as_str()][..],
+    ] {
+        let mut args = vec!["run", scenario, "--duration", "0.1"];
+        args.extend_from_slice(extra);
+        let out = rackdrill(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(
+            err.contains(&lone.display().to_string())
+                && err.contains("link `rack`")
+                && err.contains("meshes/rack.obj"),
+            "{extra:?}: {err}"
+        );
+    }
+    assert!(!tmp.path().join("r.rrd").exists());
 }

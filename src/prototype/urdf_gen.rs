@@ -29,7 +29,7 @@ use super::string::StringElements;
 use super::urdf_loader::read_robot;
 use crate::gear::GearGeometry;
 use crate::gear::solid::PinionSolid;
-use crate::scenario::{Drillstring, MassModel, Scenario, TopConnection};
+use crate::scenario::{Drillstring, MassModel, Scenario, TopConnection, named_meshes};
 
 /// Derrick on its vertical spring (000 §2.1): equivalent mass; the stiffness and damping are
 /// scenario data applied as a force element.
@@ -908,24 +908,20 @@ pub fn rig_drawing(rig: &RigParams) -> Result<RigDrawing, PrototypeError> {
     };
     let robot = read_robot(path)?;
     let dir = path.parent().unwrap_or(std::path::Path::new(""));
-    let mut meshes: Vec<(String, Vec<u8>)> = Vec::new();
-    for link in &robot.links {
-        for v in &link.visual {
-            if let urdf_rs::Geometry::Mesh { filename, .. } = &v.geometry
-                && !meshes.iter().any(|(f, _)| f == filename)
-            {
-                let bytes = std::fs::read(dir.join(filename)).map_err(|e| UrdfError {
-                    file: path.clone(),
-                    kind: UrdfErrorKind::NotARig {
-                        element: "link",
-                        name: link.name.clone(),
-                        reason: format!("its mesh `{filename}` cannot be read: {e}"),
-                    },
-                })?;
-                meshes.push((filename.clone(), bytes));
-            }
-        }
-    }
+    let meshes = named_meshes(&robot)
+        .into_iter()
+        .map(|(link, filename)| {
+            let bytes = std::fs::read(dir.join(filename)).map_err(|e| UrdfError {
+                file: path.clone(),
+                kind: UrdfErrorKind::NotARig {
+                    element: "link",
+                    name: link.to_owned(),
+                    reason: format!("its mesh `{filename}` cannot be read: {e}"),
+                },
+            })?;
+            Ok((filename.to_owned(), bytes))
+        })
+        .collect::<Result<Vec<_>, UrdfError>>()?;
     Ok(RigDrawing {
         robot,
         meshes,

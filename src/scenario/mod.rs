@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 pub use derived::StringProperties;
 pub use load::load_str;
+pub use rig_urdf::named_meshes;
 
 /// Standard gravity (m/s^2), ISO 80000-3.
 pub const STANDARD_GRAVITY: f64 = 9.80665;

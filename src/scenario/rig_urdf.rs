@@ -80,6 +80,23 @@ const DERRICK_KEYS: &[(&str, &[&str], &str, bool)] = &[
     ("mass_factor", &["rig", "derrick"], "mass_factor", false),
 ];
 
+/// Each mesh file the links of `robot` name (visual and collision geometry), once, as
+/// `(the first link naming it, filename as written, relative to the URDF's folder)`.
+pub fn named_meshes(robot: &urdf_rs::Robot) -> Vec<(&str, &str)> {
+    let mut out: Vec<(&str, &str)> = Vec::new();
+    for link in &robot.links {
+        let geometries = link.visual.iter().map(|v| &v.geometry);
+        for g in geometries.chain(link.collision.iter().map(|c| &c.geometry)) {
+            if let urdf_rs::Geometry::Mesh { filename, .. } = g
+                && !out.iter().any(|(_, f)| f == filename)
+            {
+                out.push((link.name.as_str(), filename.as_str()));
+            }
+        }
+    }
+    out
+}
+
 /// If the scenario's `rig.urdf` is set, fills `table` from that URDF (module doc) and sets
 /// `rig.urdf` to its path from the working directory. `file` is the scenario (relative paths
 /// are from its folder).
@@ -103,6 +120,16 @@ pub(super) fn fill(table: &mut Table, file: &Path) -> Result<(), InputError> {
             "<rackdrill version=\"{}\">: this build reads version 1",
             ext.version
         )));
+    }
+    // The meshes the URDF names, checked here so that a missing one stops the load, not the
+    // recording at the end of a run (`docs/urdf.md`, "A rig of your own").
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for (link, mesh) in named_meshes(&robot) {
+        if let Err(e) = std::fs::metadata(dir.join(mesh)) {
+            return Err(bad(format!(
+                "link `{link}` names the mesh `{mesh}`, which cannot be read: {e}"
+            )));
+        }
     }
     let (pinions, pitch_radius, mass) = tree_values(&robot).map_err(bad)?;
     let mut values: Vec<(&[&str], &str, Value, String)> = vec![
