@@ -125,11 +125,14 @@ pub(super) fn fill(table: &mut Table, file: &Path) -> Result<(), InputError> {
     // recording at the end of a run (`docs/urdf.md`, "A rig of your own").
     let dir = path.parent().unwrap_or(Path::new(""));
     for (link, mesh) in named_meshes(&robot) {
-        if let Err(e) = std::fs::metadata(dir.join(mesh)) {
-            return Err(bad(format!(
-                "link `{link}` names the mesh `{mesh}`, which cannot be read: {e}"
-            )));
-        }
+        let reason = match std::fs::metadata(dir.join(mesh)) {
+            Ok(m) if m.is_file() => continue,
+            Ok(_) => "is not a file".to_owned(),
+            Err(e) => format!("cannot be read: {e}"),
+        };
+        return Err(bad(format!(
+            "link `{link}` names the mesh `{mesh}`, which {reason}"
+        )));
     }
     let (pinions, pitch_radius, mass) = tree_values(&robot).map_err(bad)?;
     let mut values: Vec<(&[&str], &str, Value, String)> = vec![
