@@ -767,27 +767,46 @@ fn iso6336_critical_section_matches_the_hobbed_fillet() {
 /// couple). After `n` steps `v_n = n h a` and `x_n = h^2 a n (n + 1) / 2`, with `a = T / J` for
 /// the pinion and `F / (m_c + m_p)` for the carriage: rapier's mass matrix, the Jacobians and the
 /// scheme, to 1e-12 (arithmetic only). The bodies' velocities are the step's end velocities.
+/// rapier's own pipeline step of the same rig (`PhysicsWorld::step`) reaches the same positions:
+/// its step of this multibody is the same symplectic Euler (its bodies' velocities are the
+/// step's start velocities, so only the positions are compared).
 #[test]
 fn multibody_step_is_symplectic_euler_in_closed_form() {
     let g = GearGeometry::reference();
-    let (mc, mp, j, h) = (4000.0, 200.0, 6.25, 1e-4);
-    let mut r = rig(tooth_mesh(g, 2.8e9), 1, Carriage::Free { mass: mc });
+    let mc = 4000.0;
+    let build = || rig(tooth_mesh(g, 2.8e9), 1, Carriage::Free { mass: mc });
+    let (mut r, mut pipeline) = (build(), build());
+    let (mp, j, h) = (r.spec.pinion_mass, r.spec.pinion_inertia, r.spec.substep);
     let (torque, force) = (2e4, 1e4);
-    r.torques[0] = torque;
-    r.carriage_force = force;
+    for rig in [&mut r, &mut pipeline] {
+        rig.torques[0] = torque;
+        rig.carriage_force = force;
+    }
     let (ap, ac) = (torque / j, force / (mc + mp));
+    let close = |got: f64, want: f64| (got - want).abs() <= 1e-12 * want.abs();
     for n in 1..=5 {
         r.step().unwrap();
+        pipeline.apply_loads();
+        pipeline.world.step();
         assert_eq!(r.loads[0].pairs(), 0, "the pinion touched a flank");
         let n = f64::from(n);
-        let close = |got: f64, want: f64| (got - want).abs() <= 1e-12 * want.abs();
+        let x = h * h * n * (n + 1.0) / 2.0;
+        assert!(
+            close(pipeline.pinion_angle(0), x * ap),
+            "{}",
+            pipeline.pinion_angle(0)
+        );
+        assert!(
+            close(pipeline.carriage_travel(), x * ac),
+            "{}",
+            pipeline.carriage_travel()
+        );
         assert!(close(r.pinion_rate(0), n * h * ap), "{}", r.pinion_rate(0));
         assert!(
             close(r.carriage_velocity(), n * h * ac),
             "{}",
             r.carriage_velocity()
         );
-        let x = h * h * n * (n + 1.0) / 2.0;
         assert!(close(r.pinion_angle(0), x * ap), "{}", r.pinion_angle(0));
         assert!(
             close(r.carriage_travel(), x * ac),
