@@ -94,13 +94,15 @@ fn rig_step(c: &mut Criterion) {
         b.iter(|| rig.step().unwrap())
     });
     // The floor under the rig's step: the rig's own multibody step alone (`RapierRig::integrate`),
-    // and rapier's `PhysicsWorld::step` alone, on the rig's world (no mesh forces evaluated; the
-    // forces of one rig step applied, rapier keeps them, so the bodies stay awake) and on an
-    // empty world with the rig's integration parameters.
+    // the forward kinematics into the bodies the prototype runs once per string substep
+    // (`RapierRig::sync_bodies`), and rapier's `PhysicsWorld::step` alone, on the rig's world (no
+    // mesh forces evaluated; the forces of one rig step applied, rapier keeps them, so the bodies
+    // stay awake) and on an empty world with the rig's integration parameters.
     rig.step().unwrap();
     c.bench_function("rapier_rig_multibody_step_alone", |b| {
         b.iter(|| rig.integrate())
     });
+    c.bench_function("rapier_rig_sync_bodies", |b| b.iter(|| rig.sync_bodies()));
     c.bench_function("rapier_rig_world_step_alone", |b| {
         b.iter(|| rig.world.step())
     });

@@ -6,6 +6,11 @@
 //! `tooth_contact` couplings on its 8 pinions (multirate mesh, `prototype::gear_drive`); the
 //! target is at most twice the rigid case's wall time.
 //!
+//! The floor under the string world: rapier's `PhysicsWorld::step` on as many awake, unconstrained
+//! bodies as the n = 300 model has, each given a new force every step and nothing else (no force
+//! elements, no drive, no gear), at the model's substep: what rapier's pipeline costs per
+//! simulated second before the prototype computes anything.
+//!
 //! Torsion cost (`docs/prototype.md`, "Torsion"): the same n = 300 rigid case with the top drive turning the string at
 //! 10 rad/s against a 10 kN m bit torque (`prototype::torsion`); the plain cases do not turn the
 //! string and skip its elements.
@@ -20,6 +25,7 @@ use rackdrill::prototype::model::{PrototypeModel, PrototypeParams};
 use rackdrill::prototype::settings::GearRig;
 use rackdrill::prototype::state::PrototypeState;
 use rackdrill::prototype::torsion::TorsionParams;
+use rapier3d_f64::prelude::*;
 
 /// The reference gear at a coupling level (`None`: rigid).
 fn gear(coupling: Option<Coupling>) -> Option<GearParams> {
@@ -102,6 +108,49 @@ fn tripping(c: &mut Criterion) {
     g.finish();
 }
 
+/// One simulated second of rapier's pipeline alone on the bodies of the n = 300 model (module
+/// doc): dynamic bodies that translate along z only and never sleep, as the loader builds them,
+/// each pushed by a force that changes every step.
+fn rapier_floor(c: &mut Criterion) {
+    let model = PrototypeModel::new(PrototypeParams::reference_tripping(300)).expect("reference");
+    let (n, h) = (model.body_count(), model.substep());
+    let steps = (1.0 / h).round() as usize;
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::ZERO;
+    world.integration_parameters.dt = h;
+    world.integration_parameters.num_solver_iterations = 1;
+    world.integration_parameters.max_ccd_substeps = 0;
+    let locks = LockedAxes::ROTATION_LOCKED
+        | LockedAxes::TRANSLATION_LOCKED_X
+        | LockedAxes::TRANSLATION_LOCKED_Y;
+    let bodies: Vec<RigidBodyHandle> = (0..n)
+        .map(|i| {
+            world.insert_body(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(0.0, 0.0, -(i as f64)))
+                    .additional_mass(100.0)
+                    .locked_axes(locks)
+                    .can_sleep(false),
+            )
+        })
+        .collect();
+    let mut g = c.benchmark_group("prototype_tripping_one_simulated_second");
+    g.sample_size(10);
+    g.bench_function(format!("rapier_pipeline_alone_{n}_bodies"), |b| {
+        b.iter(|| {
+            for s in 0..steps {
+                for &b in &bodies {
+                    let rb = &mut world.bodies[b];
+                    rb.reset_forces(false);
+                    rb.add_force(Vector::new(0.0, 0.0, (s % 7) as f64), false);
+                }
+                world.step();
+            }
+        })
+    });
+    g.finish();
+}
+
 /// The wall-time ratio `run() / reference()` from 7 interleaved pairs (reference first): its
 /// median, least and largest, so that a change of machine load between two separate
 /// measurements does not enter it.
@@ -172,5 +221,5 @@ fn gear_cost(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, tripping, gear_cost);
+criterion_group!(benches, tripping, rapier_floor, gear_cost);
 criterion_main!(benches);

@@ -568,10 +568,11 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
 /// The hand-integrated gear subsystem (`PlanarRig`, the prototype's) against the rapier
 /// multibody rig: two pinions on a free carriage driven from rest by a constant torque through
 /// the backlash into contact and on for 0.1 s (four tooth periods, with the impacts of taking
-/// up the backlash). Both are symplectic Euler on the same forces and differ by the order of the
-/// floating-point operations and by the poses the mesh forces are evaluated at (rapier's forward
-/// kinematics against the closed form), which the impacts amplify: final travel and velocity
-/// within 1e-6 (measured 1.9e-8 and 2.6e-8). Stepped through rapier's pipeline, the rapier rig
+/// up the backlash). Both are symplectic Euler on the same mesh law at the same coordinates and
+/// differ by the order of the floating-point operations (rapier's mass matrix, its Jacobians and
+/// its joint coordinates against the diagonal matrix and the closed-form lever arms), which the
+/// impacts amplify: final travel and velocity within 1e-6 (measured 3.4e-8 and 4.1e-8). Stepped through
+/// rapier's pipeline, the rapier rig
 /// was 2.3e-5 and 1.0e-3 off: the pipeline leaves its bodies the velocity of the step's start,
 /// and rapier gives every angular multibody freedom a damping of 0.1 N m s/rad (`gear::rig`).
 /// The pair cache against fresh queries on the same run: 1e-8 m (measured 5.6e-9) and 1e-3 of
@@ -625,6 +626,70 @@ fn planar_rig_reproduces_the_rapier_rig() {
     assert!(ex < 1e-6 && ev < 1e-6, "{ex} {ev}");
     assert!(dx < 1e-8, "{dx} m");
     assert!(df < 1e-3 * peak, "{df} N");
+}
+
+/// The rapier rig's readout of its joint coordinates (`gear::rig`, module doc: body `i` has moved
+/// by `J_i q`) against rapier's forward kinematics of the same coordinates: after the loaded run
+/// of `planar_rig_reproduces_the_rapier_rig`, the pinions' poses and velocities that
+/// `RapierRig::sync_bodies` puts into the bodies give the same mesh kinematics, and the mesh
+/// evaluated at those poses (`GearMesh::evaluate`, parry's queries on the posed teeth) the same
+/// loads as at the coordinates. Both sides are the same quantities computed two ways (pose
+/// composition against a dot product), so they agree to rounding: 1e-12 m and rad, 1e-12 of the
+/// rates, 1e-9 of the force (a 1e-15 m pose difference times the 2.8e9 N/m contact stiffness is
+/// 3e-6 N of about 1e5 N). A wrong offset, sign or joint frame in the readout is 1e-4 or more.
+#[test]
+fn joint_coordinates_put_the_pinions_where_rapier_forward_kinematics_does() {
+    let g = GearGeometry::reference();
+    let spec = RigSpec {
+        mesh: tooth_mesh(g, 2.8e9),
+        pinions: 2,
+        spacing_pitches: 13.125,
+        start_travel: 0.0,
+        pinion_mass: 200.0,
+        pinion_inertia: 6.25,
+        carriage: Carriage::Free { mass: 4000.0 },
+        substep: 1e-4,
+    };
+    let mut rig = RapierRig::with_angles(spec, &[1e-3, -2e-3]).unwrap();
+    rig.torques.fill(2e4);
+    for _ in 0..1000 {
+        rig.step().unwrap();
+    }
+    rig.sync_bodies();
+    rig.evaluate_meshes();
+    let rack = BodyState::at_rest(Pose::IDENTITY);
+    let mesh = &rig.spec.mesh;
+    for k in 0..2 {
+        let body = rig.pinion_body(k);
+        let posed = mesh.kinematics(&Pose::IDENTITY, &rack, &body.pose, &body);
+        let x = rig.carriage_travel() + rig.spec.pinion_offset(k);
+        let read = mesh.kinematics_at(
+            x,
+            rig.pinion_angle(k),
+            rig.carriage_velocity(),
+            rig.pinion_rate(k),
+        );
+        eprintln!("pinion {k}: posed {posed:?}, read {read:?}");
+        assert!((posed.travel - read.travel).abs() < 1e-12);
+        assert!((posed.angle - read.angle).abs() < 1e-12);
+        assert!(
+            (posed.approach_rate - read.approach_rate).abs()
+                < 1e-12 * read.approach_rate.abs().max(1e-3)
+        );
+        assert!(
+            (body.linvel.x - rig.carriage_velocity()).abs() < 1e-12 * rig.carriage_velocity().abs()
+        );
+        assert!((-body.angvel.z - rig.pinion_rate(k)).abs() < 1e-12 * rig.pinion_rate(k).abs());
+        let mut at_pose = MeshLoad::default();
+        mesh.evaluate(&Pose::IDENTITY, &rack, &body.pose, &body, &mut at_pose);
+        let f = rig.loads[k].tangential_force;
+        eprintln!(
+            "pinion {k}: {} N at the pose, {f} N at the coordinates",
+            at_pose.tangential_force
+        );
+        assert!(f.abs() > 1e3, "pinion {k} is not loaded: {f} N");
+        assert!((at_pose.tangential_force - f).abs() < 1e-9 * f.abs());
+    }
 }
 
 #[test]

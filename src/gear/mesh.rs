@@ -256,6 +256,37 @@ impl GearMesh {
         }
     }
 
+    /// A pinion at travel `s` (its centre along the rack, m) and angle `theta` (rad, about `-Z`)
+    /// with their rates, against the fixed rack of the mesh frame: [`Self::evaluate_planar`]
+    /// with the tooth pairs cached within `cache`, else [`Self::evaluate`] at the pose and
+    /// velocities those coordinates give (pairs queried every call). What a rig stepped in
+    /// joint coordinates reads ([`super::planar_rig`], [`super::rig`]).
+    pub fn evaluate_pinion(
+        &self,
+        (travel, angle): (f64, f64),
+        (travel_rate, angle_rate): (f64, f64),
+        cache: Option<CacheLimits>,
+        out: &mut MeshLoad,
+    ) {
+        match cache {
+            Some(limits) => {
+                self.evaluate_planar((travel, angle), (travel_rate, angle_rate), limits, out)
+            }
+            None => {
+                let c = Vector::new(travel, self.geometry.pitch_radius(), 0.0);
+                let pose = Pose::from_parts(c, Rotation::from_rotation_z(-angle));
+                let pinion = BodyState {
+                    pose,
+                    center_of_mass: c,
+                    linvel: Vector::new(travel_rate, 0.0, 0.0),
+                    angvel: Vector::new(0.0, 0.0, -angle_rate),
+                };
+                let rack = BodyState::at_rest(Pose::IDENTITY);
+                self.evaluate(&Pose::IDENTITY, &rack, &pose, &pinion, out)
+            }
+        }
+    }
+
     /// The cached `tooth_contact` loads at `kin`; `rel(p)`: the pinion's velocity relative to
     /// the rack at world point `p`.
     fn cached_loads(

@@ -8,14 +8,13 @@
 //! `diag(m_c + N m_p, J, ..., J)`, and the equations of motion are
 //! `(m_c + N m_p) s'' = F_c + sum_k F_x,k` and `J theta_k'' = T_k + M_k`
 //! (`F_x,k` the mesh force along the rack, `M_k` its moment about `-Z`): 1 + N divisions where
-//! the rapier multibody builds and factors the 9 x 9 matrix every mesh subcycle. It takes
-//! rapier's own time stepping, symplectic Euler (`v += h a`, then `q += h v`);
-//! `tests/gear.rs` checks that the two agree on the same run.
+//! the rapier multibody solves with rapier's factorised 9 x 9 matrix and maps the loads through
+//! its body Jacobians. It takes rapier's own time stepping, symplectic Euler (`v += h a`, then
+//! `q += h v`); `tests/gear.rs` checks that the two agree on the same run.
 
-use parry3d_f64::math::{Pose, Rotation, Vector};
+use parry3d_f64::math::Vector;
 
 use super::GearError;
-use super::coupling::BodyState;
 use super::loads::MeshLoad;
 use super::mesh::CacheLimits;
 use super::rig::{Carriage, RigSpec};
@@ -91,29 +90,14 @@ impl PlanarRig {
     /// Evaluates the mesh of every pinion from the state into `st.loads` (`docs/gears.md`:
     /// the coupling law of each tooth pair).
     pub fn evaluate_meshes(&self, st: &mut PlanarState) {
-        let rack = BodyState::at_rest(Pose::IDENTITY);
         for k in 0..self.spec.pinions {
             let c = self.centre(st, k);
-            let mesh = &self.spec.mesh;
-            let out = &mut st.loads[k];
-            match self.cache {
-                Some(limits) => mesh.evaluate_planar(
-                    (c.x, st.angles[k]),
-                    (st.velocity, st.rates[k]),
-                    limits,
-                    out,
-                ),
-                None => {
-                    let pose = Pose::from_parts(c, Rotation::from_rotation_z(-st.angles[k]));
-                    let pinion = BodyState {
-                        pose,
-                        center_of_mass: c,
-                        linvel: Vector::new(st.velocity, 0.0, 0.0),
-                        angvel: Vector::new(0.0, 0.0, -st.rates[k]),
-                    };
-                    mesh.evaluate(&Pose::IDENTITY, &rack, &pose, &pinion, out)
-                }
-            }
+            self.spec.mesh.evaluate_pinion(
+                (c.x, st.angles[k]),
+                (st.velocity, st.rates[k]),
+                self.cache,
+                &mut st.loads[k],
+            );
         }
     }
 

@@ -7,9 +7,9 @@
 //! World frame = mesh frame (`geometry.rs`): rack along `X`, pinions at `Y = r`, axes along `Z`.
 //! Pinion k sits at `X = k * spacing` from the first; at a fractional number of pitches it starts
 //! turned by `(X mod p) / r`, so that every pinion starts centred in a rack tooth space.
-//! Each substep: the mesh forces are evaluated from the current poses and velocities and applied
-//! to the pinions (the rack is fixed, its reactions are reported, not applied), with the motor
-//! torques and the external carriage force; then the multibody takes one step of symplectic
+//! Each substep: the mesh forces are evaluated from the joint coordinates and their rates and
+//! applied to the pinions (the rack is fixed, its reactions are reported, not applied), with the
+//! motor torques and the external carriage force; then the multibody takes one step of symplectic
 //! Euler through rapier's multibody API ([`RapierRig::integrate`]).
 //!
 //! Why not `PhysicsWorld::step`: the pipeline's step of these 10 bodies costs 57 to 81 us
@@ -18,19 +18,26 @@
 //! steps per simulated second (`docs/decisions.md`, "The rig's multibody is stepped through
 //! rapier's multibody API"). The rig's configuration space is flat: the carriage translates along
 //! one axis, every pinion is a rotor symmetric about its axis and turns about it, the root is
-//! fixed. So its mass matrix is constant and its Coriolis and gyroscopic terms are zero, and one
-//! step of rapier's multibody (reduced coordinates, rapier's
+//! fixed. So its mass matrix and its body Jacobians `J_i` are constant and its Coriolis and
+//! gyroscopic terms are zero, and one step of rapier's multibody (reduced coordinates, rapier's
 //! `Multibody::update_acceleration` and `integrate`) is `v <- v + h M^-1 sum_i J_i^T w_i`,
-//! `q <- q + h v`, with `J_i` rapier's body Jacobians and `M` rapier's factorised mass matrix
-//! (taken once, from one pipeline step at rest). `tests/gear.rs` checks the step against
-//! symplectic Euler in closed form, and the planar rig against this rig.
+//! `q <- q + h v`, with `M` rapier's factorised mass matrix (taken once, from one pipeline step at
+//! rest).
+//!
+//! The state the mesh reads comes from the same constants: rapier integrates each joint
+//! coordinate as `q += h v`, so body `i` has moved by `J_i q` since `q = 0` and moves at `J_i v`
+//! (the carriage's travel along X, a pinion's turn about Z). Forward kinematics, rapier's most
+//! expensive part of the step (its poses are not read by the mesh), runs once per string substep
+//! ([`RapierRig::sync_bodies`]), so that the world's bodies hold the rig's poses there.
+//! `tests/gear.rs` checks the step against symplectic Euler in closed form and rapier's own
+//! pipeline step, the coordinate readout against rapier's forward kinematics, and the planar rig
+//! against this rig.
 
-use nalgebra::{DVector, Dyn, LU, Vector6};
-use parry3d_f64::math::{Pose, Rotation, Vector};
+use nalgebra::{DVector, Dyn, LU};
+use parry3d_f64::math::{Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
 use super::GearError;
-use super::coupling::BodyState;
 use super::loads::MeshLoad;
 use super::mesh::{CacheLimits, GearMesh};
 
@@ -120,9 +127,13 @@ pub struct RapierRig {
     pub spec: RigSpec,
     /// The rapier world (no gravity: loads are external forces).
     pub world: PhysicsWorld,
-    rack: RigidBodyHandle,
     carriage: Option<RigidBodyHandle>,
     pinions: Vec<RigidBodyHandle>,
+    /// Pinion k's angle about `-Z` at joint coordinate 0 (rad): its start.
+    start_angles: Vec<f64>,
+    /// The stepper's indices of the carriage's and each pinion's Jacobian.
+    carriage_index: Option<usize>,
+    pinion_index: Vec<usize>,
     /// Last substep's load of each pinion.
     pub loads: Vec<MeshLoad>,
     /// Motor torque on each pinion about `-Z` (N m): positive drives the carriage toward +X.
@@ -147,12 +158,38 @@ struct Stepper {
     work: DVector<f64>,
     /// Displacement of the joint coordinates over the step.
     displacement: Vec<f64>,
+    /// Each moving body's Jacobian, in link order.
+    jacobians: Vec<BodyJacobian>,
+}
+
+/// A body's Jacobian `J_i` (body velocity `[v; w] = J_i q'`) as its nonzero entries: constant
+/// (module doc), so read once from rapier.
+struct BodyJacobian {
+    body: RigidBodyHandle,
+    entries: Vec<JacobianEntry>,
+}
+
+/// One nonzero entry of a [`BodyJacobian`]: row `row` of the body velocity takes `value` times
+/// the rate of the joint coordinate of link `link`, at `dof` of the generalized velocity.
+struct JacobianEntry {
+    row: usize,
+    link: usize,
+    dof: usize,
+    value: f64,
+}
+
+/// The coordinate of a joint of one freedom (rapier's `MultibodyJoint::coords` at its free axis,
+/// in the order rapier integrates them).
+fn coordinate(joint: &MultibodyJoint) -> f64 {
+    let free = !joint.data.locked_axes.bits() & 0b11_1111;
+    joint.coords()[free.trailing_zeros() as usize]
 }
 
 impl Stepper {
     /// Takes rapier's mass matrix of the multibody `link` belongs to, which must hold all
-    /// `links` bodies of the rig, from one pipeline step of `world`, which must be at rest and
-    /// unloaded (so that the step moves nothing).
+    /// `links` bodies of the rig, each but the fixed root on a joint of one freedom, from one
+    /// pipeline step of `world`, which must be at rest and unloaded (so that the step moves
+    /// nothing).
     fn new(
         world: &mut PhysicsWorld,
         link: RigidBodyHandle,
@@ -179,6 +216,16 @@ impl Stepper {
                 ),
             });
         }
+        if let Some(l) = mb.links().skip(1).find(|l| l.joint().ndofs() != 1) {
+            return Err(GearError::Geometry {
+                field: "coupling",
+                reason: format!(
+                    "a rig joint has {} freedoms, not one (link {})",
+                    l.joint().ndofs(),
+                    l.link_id()
+                ),
+            });
+        }
         // rapier gives every angular freedom of a multibody joint a damping of 0.1 N m s/rad
         // (`MultibodyJoint::default_damping`), implicit in its mass matrix; the rig's joints are
         // exact and frictionless, so every damping in the rig is the mesh's.
@@ -189,29 +236,79 @@ impl Stepper {
             .get_multibody(multibody)
             .expect("the index was just read");
         let n = mb.ndofs();
+        let jacobians = mb
+            .links()
+            .skip(1)
+            .map(|body| {
+                let j = mb.body_jacobian(body.link_id());
+                let entries = (0..6)
+                    .flat_map(|row| mb.links().skip(1).map(move |l| (row, l)))
+                    .map(|(row, l)| JacobianEntry {
+                        row,
+                        link: l.link_id(),
+                        dof: l.assembly_id(),
+                        value: j[(row, l.assembly_id())],
+                    })
+                    .filter(|e| e.value != 0.0)
+                    .collect();
+                BodyJacobian {
+                    body: body.rigid_body_handle(),
+                    entries,
+                }
+            })
+            .collect();
         Ok(Self {
             multibody,
             mass: mb.inv_augmented_mass().clone(),
             work: DVector::zeros(n),
             displacement: vec![0.0; n],
+            jacobians,
+        })
+    }
+
+    fn multibody<'a>(&self, world: &'a PhysicsWorld) -> &'a Multibody {
+        world
+            .multibody_joints
+            .get_multibody(self.multibody)
+            .expect("built with the rig")
+    }
+
+    /// The index of `body`'s Jacobian (`None`: not a moving body of the rig).
+    fn body_index(&self, body: RigidBodyHandle) -> Option<usize> {
+        self.jacobians.iter().position(|j| j.body == body)
+    }
+
+    /// Body `body`'s (a [`Self::body_index`]) displacement `J_i[row] q` along row `row` of its
+    /// body velocity since the joint coordinates were zero, and its rate `J_i[row] v` (module
+    /// doc).
+    fn motion(&self, world: &PhysicsWorld, body: usize, row: usize) -> (f64, f64) {
+        let mb = self.multibody(world);
+        let v = mb.generalized_velocity();
+        let entries = self.jacobians[body].entries.iter().filter(|e| e.row == row);
+        entries.fold((0.0, 0.0), |(q, w), e| {
+            let joint = mb.link(e.link).expect("a rig link").joint();
+            (q + e.value * coordinate(joint), w + e.value * v[e.dof])
         })
     }
 
     /// One step `h` (module doc): the generalized force `sum_i J_i^T [f_i; t_i]` of the bodies'
     /// user forces and torques (about their centres of mass), `v <- v + h M^-1 Q`,
-    /// `q <- q + h v`, rapier's forward kinematics, then each body's velocity `J_i v`.
+    /// `q <- q + h v`. The bodies keep the poses and velocities of the last
+    /// [`Self::sync_bodies`].
     fn step(&mut self, world: &mut PhysicsWorld, h: f64) {
-        let bodies = &mut world.bodies;
+        let bodies = &world.bodies;
         let mb = world
             .multibody_joints
             .get_multibody_mut(self.multibody)
             .expect("built with the rig");
         self.work.fill(0.0);
-        for (i, link) in mb.links().enumerate() {
-            let rb = &bodies[link.rigid_body_handle()];
+        for jacobian in &self.jacobians {
+            let rb = &bodies[jacobian.body];
             let (f, t) = (rb.user_force(), rb.user_torque());
-            let wrench = Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
-            self.work.gemv_tr(1.0, mb.body_jacobian(i), &wrench, 1.0);
+            let wrench = [f.x, f.y, f.z, t.x, t.y, t.z];
+            for e in &jacobian.entries {
+                self.work[e.dof] += e.value * wrench[e.row];
+            }
         }
         self.mass.solve_mut(&mut self.work);
         mb.generalized_velocity_mut().axpy(h, &self.work, 1.0);
@@ -223,6 +320,16 @@ impl Stepper {
             *d = h * v;
         }
         mb.apply_displacements(&self.displacement);
+    }
+
+    /// rapier's forward kinematics of the joint coordinates into the bodies' poses, and each
+    /// body's velocity `J_i v`.
+    fn sync_bodies(&mut self, world: &mut PhysicsWorld) {
+        let bodies = &mut world.bodies;
+        let mb = world
+            .multibody_joints
+            .get_multibody_mut(self.multibody)
+            .expect("built with the rig");
         mb.forward_kinematics(bodies, false);
         mb.update_rigid_bodies(bodies, false);
         // The root (the fixed rack) does not move.
@@ -238,18 +345,6 @@ impl Stepper {
 /// `x` wrapped to `(-p/2, p/2]`: the offset from the nearest whole pitch (m).
 pub fn phase(x: f64, p: f64) -> f64 {
     x - p * (x / p).round()
-}
-
-/// The state the gear laws read. Every rig body has its centre of mass at its origin, so the
-/// centre of mass is taken from the pose: rapier refreshes `RigidBody::center_of_mass` only
-/// inside a step, so before the first step it still reads the origin of the world.
-fn state(rb: &RigidBody) -> BodyState {
-    BodyState {
-        pose: *rb.position(),
-        center_of_mass: rb.translation(),
-        linvel: rb.linvel(),
-        angvel: rb.angvel(),
-    }
 }
 
 impl RapierRig {
@@ -308,9 +403,11 @@ impl RapierRig {
         };
         let parent = carriage.unwrap_or(rack);
         let mut pinions = Vec::with_capacity(spec.pinions);
+        let mut start_angles = Vec::with_capacity(spec.pinions);
         for k in 0..spec.pinions {
             let x = spec.pinion_offset(k);
             let angle = angles[k] + spec.alignment_angle(k);
+            start_angles.push(angle);
             let i = spec.pinion_inertia;
             let h = world.insert_body(
                 RigidBodyBuilder::dynamic()
@@ -348,12 +445,17 @@ impl RapierRig {
             reason: "a rig needs at least one pinion".into(),
         })?;
         let stepper = Stepper::new(&mut world, first, 1 + usize::from(carriage.is_some()) + n)?;
+        let index = |h| stepper.body_index(h).expect("a rig body on the multibody");
+        let carriage_index = carriage.map(index);
+        let pinion_index = pinions.iter().map(|&h| index(h)).collect();
         Ok(RapierRig {
             spec,
             world,
-            rack,
             carriage,
             pinions,
+            start_angles,
+            carriage_index,
+            pinion_index,
             loads: vec![MeshLoad::default(); n],
             torques: vec![0.0; n],
             carriage_force: 0.0,
@@ -364,24 +466,24 @@ impl RapierRig {
     }
 
     /// The rig with its tooth pairs cached between queries within `limits`
-    /// ([`GearMesh::evaluate_cached`]), as [`super::planar_rig::PlanarRig`] caches them.
+    /// ([`GearMesh::evaluate_pinion`]), as [`super::planar_rig::PlanarRig`] caches them.
     pub fn with_cache(mut self, limits: CacheLimits) -> Self {
         self.cache = Some(limits);
         self
     }
 
-    /// Evaluates the mesh of every pinion from the current state into `self.loads`.
+    /// Evaluates the mesh of every pinion from the joint coordinates and their rates into
+    /// `self.loads` (module doc).
     pub fn evaluate_meshes(&mut self) {
-        let rack = state(&self.world.bodies[self.rack]);
-        for (k, &h) in self.pinions.iter().enumerate() {
-            let p = state(&self.world.bodies[h]);
-            let (mesh, out) = (&self.spec.mesh, &mut self.loads[k]);
-            match self.cache {
-                Some(limits) => {
-                    mesh.evaluate_cached(&Pose::IDENTITY, &rack, &p.pose, &p, limits, out)
-                }
-                None => mesh.evaluate(&Pose::IDENTITY, &rack, &p.pose, &p, out),
-            }
+        for k in 0..self.spec.pinions {
+            let (x, x_rate) = self.pinion_travel(k);
+            let (angle, rate) = (self.pinion_angle(k), self.pinion_rate(k));
+            self.spec.mesh.evaluate_pinion(
+                (x, angle),
+                (x_rate, rate),
+                self.cache,
+                &mut self.loads[k],
+            );
         }
     }
 
@@ -411,17 +513,25 @@ impl RapierRig {
         self.stepper.step(&mut self.world, self.spec.substep);
     }
 
+    /// Puts the rig's state into the world's bodies: rapier's forward kinematics of the joint
+    /// coordinates and each body's velocity (module doc). The mesh does not read them; the
+    /// prototype calls this once per string substep.
+    pub fn sync_bodies(&mut self) {
+        self.stepper.sync_bodies(&mut self.world);
+    }
+
     /// Evaluates the meshes and sets every body's force and torque: the mesh forces, the motor
     /// torques and the carriage force.
     pub fn apply_loads(&mut self) {
         self.evaluate_meshes();
+        let r = self.spec.mesh.geometry.pitch_radius();
         for (k, &h) in self.pinions.iter().enumerate() {
+            // The torques about the pinion's centre of mass, on its axis, where the joint
+            // coordinates put it (the body's pose is the last synchronised one).
+            let c = Vector::new(self.pinion_travel(k).0, r, 0.0);
             let rb = &mut self.world.bodies[h];
             rb.reset_forces(false);
             rb.reset_torques(false);
-            // `add_force_at_point` would take its lever arm from the stale centre of mass before
-            // the first step (see `state`); the torque about the pinion axis is formed here.
-            let c = rb.translation();
             for t in &self.loads[k].teeth {
                 rb.add_force(t.force, true);
                 rb.add_torque((t.point - c).cross(t.force), true);
@@ -435,28 +545,43 @@ impl RapierRig {
         }
     }
 
+    /// Pinion k's centre along X (m) and its velocity (m/s), from the joint coordinates.
+    fn pinion_travel(&self, k: usize) -> (f64, f64) {
+        let (x, v) = self.stepper.motion(&self.world, self.pinion_index[k], 0);
+        (self.spec.start_travel + self.spec.pinion_offset(k) + x, v)
+    }
+
     /// Carriage travel along X from its start (m); 0 when held.
     pub fn carriage_travel(&self) -> f64 {
-        self.carriage.map_or(0.0, |c| {
-            self.world.bodies[c].translation().x - self.spec.start_travel
-        })
+        self.carriage_index
+            .map_or(0.0, |c| self.stepper.motion(&self.world, c, 0).0)
     }
 
     /// Carriage velocity along X (m/s).
     pub fn carriage_velocity(&self) -> f64 {
-        self.carriage
-            .map_or(0.0, |c| self.world.bodies[c].linvel().x)
+        self.carriage_index
+            .map_or(0.0, |c| self.stepper.motion(&self.world, c, 0).1)
     }
 
     /// Pinion k's angular velocity about -Z (rad/s).
     pub fn pinion_rate(&self, k: usize) -> f64 {
-        -self.world.bodies[self.pinions[k]].angvel().z
+        -self.stepper.motion(&self.world, self.pinion_index[k], 5).1
     }
 
-    /// Pinion k's angle about -Z (rad), in (-pi, pi].
+    /// Pinion k's angle about -Z (rad, unwrapped): its start less its turn about Z.
     pub fn pinion_angle(&self, k: usize) -> f64 {
-        let rot = self.world.bodies[self.pinions[k]].position().rotation;
-        let x = rot * Vector::X;
-        -x.y.atan2(x.x)
+        self.start_angles[k] - self.stepper.motion(&self.world, self.pinion_index[k], 5).0
+    }
+
+    /// Pinion k's body state, as the world's bodies hold it since the last
+    /// [`Self::sync_bodies`]: pose, centre of mass (at the pinion's origin) and velocities.
+    pub fn pinion_body(&self, k: usize) -> super::BodyState {
+        let rb = &self.world.bodies[self.pinions[k]];
+        super::BodyState {
+            pose: *rb.position(),
+            center_of_mass: rb.translation(),
+            linvel: rb.linvel(),
+            angvel: rb.angvel(),
+        }
     }
 }

@@ -415,6 +415,9 @@ impl GearDrive {
                 *m += l.tangential_force;
             }
         }
+        if let RigState::Rapier(r) = &mut st.rig {
+            r.sync_bodies();
+        }
         let n = self.subcycles as f64;
         st.mean_force.iter_mut().for_each(|m| *m /= n);
         Ok(())
