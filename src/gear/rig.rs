@@ -12,7 +12,7 @@
 //! motor torques and the external carriage force; then the multibody takes one step of symplectic
 //! Euler through rapier's multibody API ([`RapierRig::integrate`]).
 //!
-//! Why not `PhysicsWorld::step`: the pipeline's step of these 10 bodies costs 57 to 81 us
+//! Why not `PhysicsWorld::step`: the pipeline's step of these 10 bodies costs 47 to 81 us
 //! (release), most of it the mass matrix (with its Coriolis workspace) built and factorised again
 //! and solver scaffolding for constraints the rig does not have; the mesh needs about 9 300 such
 //! steps per simulated second (`docs/decisions.md`, "The rig's multibody is stepped through
