@@ -571,10 +571,10 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
 /// up the backlash). Both are symplectic Euler on the same mesh law at the same coordinates and
 /// differ by the order of the floating-point operations (rapier's mass matrix, its Jacobians and
 /// its joint coordinates against the diagonal matrix and the closed-form lever arms), which the
-/// impacts amplify: final travel and velocity within 1e-6 (measured 3.4e-8 and 4.1e-8). Stepped through
-/// rapier's pipeline, the rapier rig
-/// was 2.3e-5 and 1.0e-3 off: the pipeline leaves its bodies the velocity of the step's start,
-/// and rapier gives every angular multibody freedom a damping of 0.1 N m s/rad (`gear::rig`).
+/// impacts amplify: final travel and velocity within 1e-6 (measured 3.4e-8 and 4.1e-8). Stepped
+/// through rapier's pipeline, the rapier rig was 2.3e-5 and 1.0e-3 off: the pipeline leaves its
+/// bodies the velocity of the step's start, and rapier gives every angular multibody freedom a
+/// damping of 0.1 N m s/rad (`gear::rig`).
 /// The pair cache against fresh queries on the same run: 1e-8 m (measured 5.6e-9) and 1e-3 of
 /// the peak force (measured 1.5e-4: the re-queried corner phases carry EPA's tolerance).
 #[test]
