@@ -565,6 +565,21 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
     assert!(corner_phases > 100);
 }
 
+/// Two pinions of the reference gear (a 2.8e9 N/m tooth contact) 13 1/8 pitches apart on a free
+/// 4 t carriage, at a 0.1 ms substep: the rig of the two cross-checks below.
+fn two_pinion_spec() -> RigSpec {
+    RigSpec {
+        mesh: tooth_mesh(GearGeometry::reference(), 2.8e9),
+        pinions: 2,
+        spacing_pitches: 13.125,
+        start_travel: 0.0,
+        pinion_mass: 200.0,
+        pinion_inertia: 6.25,
+        carriage: Carriage::Free { mass: 4000.0 },
+        substep: 1e-4,
+    }
+}
+
 /// The hand-integrated gear subsystem (`PlanarRig`, the prototype's) against the rapier
 /// multibody rig: two pinions on a free carriage driven from rest by a constant torque through
 /// the backlash into contact and on for 0.1 s (four tooth periods, with the impacts of taking
@@ -580,16 +595,7 @@ fn cached_tooth_pairs_load_like_fresh_queries() {
 #[test]
 fn planar_rig_reproduces_the_rapier_rig() {
     let g = GearGeometry::reference();
-    let spec = RigSpec {
-        mesh: tooth_mesh(g, 2.8e9),
-        pinions: 2,
-        spacing_pitches: 13.125,
-        start_travel: 0.0,
-        pinion_mass: 200.0,
-        pinion_inertia: 6.25,
-        carriage: Carriage::Free { mass: 4000.0 },
-        substep: 1e-4,
-    };
+    let spec = two_pinion_spec();
     let limits = CacheLimits {
         roll: 0.5e-3,
         approach: 0.1e-3,
@@ -629,8 +635,9 @@ fn planar_rig_reproduces_the_rapier_rig() {
 }
 
 /// The rapier rig's readout of its joint coordinates (`gear::rig`, module doc: body `i` has moved
-/// by `J_i q`) against rapier's forward kinematics of the same coordinates: after the loaded run
-/// of `planar_rig_reproduces_the_rapier_rig`, the pinions' poses and velocities that
+/// by `J_i q`) against rapier's forward kinematics of the same coordinates: after 0.1 s of the rig
+/// of `planar_rig_reproduces_the_rapier_rig` driven by the same torque, its pinions started
+/// turned off their centred alignment, the pinions' poses and velocities that
 /// `RapierRig::sync_bodies` puts into the bodies give the same mesh kinematics, and the mesh
 /// evaluated at those poses (`GearMesh::evaluate`, parry's queries on the posed teeth) the same
 /// loads as at the coordinates. Both sides are the same quantities computed two ways (pose
@@ -639,18 +646,7 @@ fn planar_rig_reproduces_the_rapier_rig() {
 /// 3e-6 N of about 1e5 N). A wrong offset, sign or joint frame in the readout is 1e-4 or more.
 #[test]
 fn joint_coordinates_put_the_pinions_where_rapier_forward_kinematics_does() {
-    let g = GearGeometry::reference();
-    let spec = RigSpec {
-        mesh: tooth_mesh(g, 2.8e9),
-        pinions: 2,
-        spacing_pitches: 13.125,
-        start_travel: 0.0,
-        pinion_mass: 200.0,
-        pinion_inertia: 6.25,
-        carriage: Carriage::Free { mass: 4000.0 },
-        substep: 1e-4,
-    };
-    let mut rig = RapierRig::with_angles(spec, &[1e-3, -2e-3]).unwrap();
+    let mut rig = RapierRig::with_angles(two_pinion_spec(), &[1e-3, -2e-3]).unwrap();
     rig.torques.fill(2e4);
     for _ in 0..1000 {
         rig.step().unwrap();

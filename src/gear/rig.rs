@@ -477,7 +477,7 @@ impl RapierRig {
     pub fn evaluate_meshes(&mut self) {
         for k in 0..self.spec.pinions {
             let (x, x_rate) = self.pinion_travel(k);
-            let (angle, rate) = (self.pinion_angle(k), self.pinion_rate(k));
+            let (angle, rate) = self.pinion_turn(k);
             self.spec.mesh.evaluate_pinion(
                 (x, angle),
                 (x_rate, rate),
@@ -563,14 +563,21 @@ impl RapierRig {
             .map_or(0.0, |c| self.stepper.motion(&self.world, c, 0).1)
     }
 
+    /// Pinion k's angle about -Z (rad, unwrapped: its start less its turn about Z) and its rate
+    /// (rad/s), from the joint coordinates.
+    fn pinion_turn(&self, k: usize) -> (f64, f64) {
+        let (turn, rate) = self.stepper.motion(&self.world, self.pinion_index[k], 5);
+        (self.start_angles[k] - turn, -rate)
+    }
+
     /// Pinion k's angular velocity about -Z (rad/s).
     pub fn pinion_rate(&self, k: usize) -> f64 {
-        -self.stepper.motion(&self.world, self.pinion_index[k], 5).1
+        self.pinion_turn(k).1
     }
 
     /// Pinion k's angle about -Z (rad, unwrapped): its start less its turn about Z.
     pub fn pinion_angle(&self, k: usize) -> f64 {
-        self.start_angles[k] - self.stepper.motion(&self.world, self.pinion_index[k], 5).0
+        self.pinion_turn(k).0
     }
 
     /// Pinion k's body state, as the world's bodies hold it since the last
