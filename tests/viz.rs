@@ -365,6 +365,30 @@ fn save_into(dir: &Path, args: &[&str], code: i32) -> std::path::PathBuf {
     file
 }
 
+/// `run tripping_out_drawworks`: the drawworks rig has no URDF, so the recording has the run's
+/// plots and no rig drawing (`docs/viewer.md`, "The rig from its URDF").
+#[test]
+fn drawworks_run_is_plotted_not_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = save_into(
+        dir.path(),
+        &[
+            "run",
+            "assets/scenarios/tripping_out_drawworks.toml",
+            "--duration",
+            "2",
+        ],
+        0,
+    );
+    let chunks = rrd_chunks(&file);
+    let paths: Vec<String> = chunks.iter().map(|c| c.entity_path().to_string()).collect();
+    assert!(
+        paths.iter().any(|p| p.starts_with("/plots/hook_load/")),
+        "{paths:?}"
+    );
+    assert!(!paths.iter().any(|p| p.starts_with("/world")), "{paths:?}");
+}
+
 /// `run load_reversal --model both --rerun-rate 20`: the series are decimated from the
 /// scenario's 200 Hz to every 10th sample, t = 0 and the end kept (12.5 s: 251 samples, not
 /// 2501), and the blueprint holds the layout's tabs and plots, the gear contact among them.

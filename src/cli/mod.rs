@@ -173,9 +173,12 @@ pub fn log_runs(
             .iter()
             .find(|r| r.model == "prototype")
             .or(runs.first());
-        // A record without the rig's channels (a BHA run) has no rig to draw.
+        // A record without the rig's channels (a BHA run) has no rig to draw, and a drawworks
+        // rig has no URDF: its runs are plotted, not drawn on the rack-and-pinion rig
+        // (`docs/viewer.md`, "The rig from its URDF").
         if let (Some(s), Some(run)) = (scenario, world)
             && run.record.get("top_drive_position").is_some()
+            && s.rig.kind == crate::scenario::RigKind::RackAndPinion
         {
             // The rig's URDF as the prototype builds it (the generated rig, or `rig.urdf`).
             let rig = crate::prototype::scenario_run::params(

@@ -118,8 +118,11 @@ impl ImpactLaw {
     /// Source: Coulomb's law regularised by `tanh` (as ADAMS's contact friction; `docs/gears.md`,
     /// "Coupling levels").
     pub fn friction_force(&self, normal_force: f64, sliding: Vector) -> Vector {
+        if self.friction == 0.0 {
+            return Vector::ZERO;
+        }
         let speed = sliding.length();
-        if self.friction == 0.0 || speed == 0.0 {
+        if speed == 0.0 {
             return Vector::ZERO;
         }
         -self.friction * normal_force * (speed / self.friction_velocity).tanh() / speed * sliding

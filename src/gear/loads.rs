@@ -57,18 +57,15 @@ impl MeshLoad {
         self.transmission_error = 0.0;
     }
 
-    pub(super) fn push(
-        &mut self,
-        geometry: &GearGeometry,
-        lewis_y: f64,
-        t: ToothLoad,
-        mesh_frame: &Pose,
-    ) {
+    /// Adds tooth pair `t` (world frame) to the sums; `root_stress_per_newton`: the Lewis root
+    /// stress of 1 N of normal force ([`lewis_root_stress`], linear in it).
+    pub(super) fn push(&mut self, root_stress_per_newton: f64, t: ToothLoad, mesh_frame: &Pose) {
         self.force += t.force;
         self.tangential_force += (mesh_frame.rotation * Vector::X).dot(t.force);
         self.max_tooth_force = self.max_tooth_force.max(t.normal_force);
-        let stress = lewis_root_stress(geometry, lewis_y, t.normal_force);
-        self.max_root_stress = self.max_root_stress.max(stress);
+        self.max_root_stress = self
+            .max_root_stress
+            .max(root_stress_per_newton * t.normal_force);
         self.teeth.push(t);
     }
 

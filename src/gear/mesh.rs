@@ -16,7 +16,7 @@ use parry3d_f64::shape::{ConvexPolyhedron, HalfSpace, SupportMap};
 use super::GearError;
 use super::coupling::{BodyState, Coupling};
 use super::geometry::{GearGeometry, InvoluteTooth, involute_fn};
-use super::loads::{MeshLoad, ToothLoad, lewis_form_factor};
+use super::loads::{MeshLoad, ToothLoad, lewis_form_factor, lewis_root_stress};
 pub use super::pairs::{CacheLimits, PairCache, ToothPair};
 
 /// Clearance below the rack tip line (m) within which the deepest point of a halfspace query
@@ -34,6 +34,9 @@ pub struct GearMesh {
     pub coupling: Coupling,
     /// Lewis form factor Y of the generated tooth (load at the tip).
     pub lewis_y: f64,
+    /// Lewis root stress per newton of tooth normal force (Pa/N,
+    /// [`super::loads::lewis_root_stress`] at 1 N), read for every tooth in contact.
+    root_stress_per_newton: f64,
     pinion_tooth: InvoluteTooth,
     rack_tooth: ConvexPolyhedron,
     /// Teeth examined on each side of the tooth nearest the rack.
@@ -44,6 +47,8 @@ pub struct GearMesh {
     tip_involute: f64,
     /// `(sin, cos, tan)` of the pressure angle, read in every mesh subcycle.
     pressure: (f64, f64, f64),
+    /// Base radius `r_b` (m, [`GearGeometry::base_radius`]), read in every mesh subcycle.
+    base_radius: f64,
 }
 
 /// Pinion kinematics in the mesh frame.
@@ -72,10 +77,12 @@ impl GearMesh {
             / geometry.tip_radius())
         .acos()
             + geometry.tooth_half_angle_at(geometry.root_radius());
+        let lewis_y = lewis_form_factor(&geometry);
         Ok(GearMesh {
             geometry,
             coupling,
-            lewis_y: lewis_form_factor(&geometry),
+            lewis_y,
+            root_stress_per_newton: lewis_root_stress(&geometry, lewis_y, 1.0),
             pinion_tooth: geometry.involute_tooth(),
             rack_tooth: geometry.rack_tooth_shape()?,
             window: (reach / dtheta).ceil() as i64,
@@ -85,6 +92,7 @@ impl GearMesh {
                 let (sa, ca) = geometry.pressure_angle.sin_cos();
                 (sa, ca, sa / ca)
             },
+            base_radius: geometry.base_radius(),
         })
     }
 
@@ -193,8 +201,7 @@ impl GearMesh {
             let point = mesh_frame.transform_point(Vector::new(kin.travel, 0.0, 0.0));
             let force = mesh_frame.rotation * (f.abs() * n);
             out.push(
-                &self.geometry,
-                self.lewis_y,
+                self.root_stress_per_newton,
                 ToothLoad {
                     pinion_tooth: 0,
                     rack_tooth: 0,
@@ -513,8 +520,10 @@ impl GearMesh {
     ///
     /// Source: ISO 21771 (involute of the base circle in polar form).
     fn involute_angle(&self, b: Vector, sigma: f64) -> f64 {
-        let rb = self.geometry.base_radius();
-        b.y.atan2(b.x) + sigma * involute_fn((rb / b.x.hypot(b.y).max(rb)).acos())
+        let rb = self.base_radius;
+        // `inv(acos(c)) = tan(acos(c)) - acos(c) = sqrt(1 - c^2)/c - acos(c)`, `c = r_b/|b|`.
+        let c = rb / b.x.hypot(b.y).max(rb);
+        b.y.atan2(b.x) + sigma * ((1.0 - c * c).sqrt() / c - c.acos())
     }
 
     /// Loads the pairs of `cache` at the pinion pose `kin` by the IMPACT law, into `out`, each in
@@ -555,7 +564,7 @@ impl GearMesh {
         };
         let g = &self.geometry;
         let (ds, da) = (kin.travel - s0, wrap(kin.angle - a0, 2.0 * PI));
-        let (rb, ra) = (g.base_radius(), g.tip_radius());
+        let (rb, ra) = (self.base_radius, g.tip_radius());
         let r_start = rb.max(g.root_radius());
         let (c0, c) = (
             Vector::new(s0, g.pitch_radius(), 0.0),
@@ -594,7 +603,11 @@ impl GearMesh {
                 None => {
                     let nb = to_body * n0;
                     let e_b = Vector::new(sigma * nb.y, -sigma * nb.x, 0.0);
-                    let roll = sigma * rb * wrap(gamma - e_b.y.atan2(e_b.x), 2.0 * PI);
+                    // `n0` points at `-sigma alpha - (1 - sigma) pi/2`, so `e_B` (it turned
+                    // by `theta`, then by `-sigma 90 deg`) at `theta - pi/2 - sigma alpha`
+                    // modulo a turn: its polar angle without `atan2`.
+                    let phi_b = kin.angle - 0.5 * PI - sigma * g.pressure_angle;
+                    let roll = sigma * rb * wrap(gamma - phi_b, 2.0 * PI);
                     let xs = c + to_mesh * (rb * e_b + roll * nb);
                     (xs, depth(xs), roll)
                 }
@@ -689,8 +702,7 @@ impl GearMesh {
         let sliding = rel - d_rate * n;
         let force = -fnorm * n + law.friction_force(fnorm, sliding);
         out.push(
-            &self.geometry,
-            self.lewis_y,
+            self.root_stress_per_newton,
             ToothLoad {
                 pinion_tooth: ids.0.rem_euclid(i64::from(self.geometry.teeth)) as u32,
                 rack_tooth: ids.1,

@@ -21,19 +21,22 @@
 //! fixed. So its mass matrix and its body Jacobians `J_i` are constant and its Coriolis and
 //! gyroscopic terms are zero, and one step of rapier's multibody (reduced coordinates, rapier's
 //! `Multibody::update_acceleration` and `integrate`) is `v <- v + h M^-1 sum_i J_i^T w_i`,
-//! `q <- q + h v`, with `M` rapier's factorised mass matrix (taken once, from one pipeline step at
-//! rest).
+//! `q <- q + h v`, with `M^-1` the inverse of rapier's factorised mass matrix (taken once, from
+//! one pipeline step at rest).
 //!
-//! The state the mesh reads comes from the same constants: rapier integrates each joint
-//! coordinate as `q += h v`, so body `i` has moved by `J_i q` since `q = 0` and moves at `J_i v`
-//! (the carriage's travel along X, a pinion's turn about Z). Forward kinematics, rapier's most
-//! expensive part of the step (its poses are not read by the mesh), runs once per string substep
-//! ([`RapierRig::sync_bodies`]), so that the world's bodies hold the rig's poses there.
+//! The state the mesh reads comes from the same constants: body `i` has moved by `J_i q` since
+//! `q = 0` and moves at `J_i v` (the carriage's travel along X, a pinion's turn about Z). The
+//! step's displacements `h v` are summed and handed to rapier's `Multibody::apply_displacements`
+//! (which adds them to the joint coordinates and rebuilds each revolute joint's rotation, a sine
+//! and a cosine per pinion) once per string substep, with rapier's forward kinematics, its most
+//! expensive part of the step ([`RapierRig::sync_bodies`]); in between, a coordinate is rapier's
+//! plus the displacement not yet handed over. So the world's bodies and joints hold the rig's
+//! state at each string substep, and the mesh, which reads neither, is not held to it.
 //! `tests/gear.rs` checks the step against symplectic Euler in closed form and rapier's own
 //! pipeline step, the coordinate readout against rapier's forward kinematics, and the planar rig
 //! against this rig.
 
-use nalgebra::{DVector, Dyn, LU};
+use nalgebra::{DMatrix, DVector};
 use parry3d_f64::math::{Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
@@ -152,12 +155,16 @@ pub struct RapierRig {
 struct Stepper {
     /// The multibody of the rack, the carriage and the pinions.
     multibody: MultibodyIndex,
-    /// rapier's LU factors of the constant mass matrix in the joint coordinates.
-    mass: LU<f64, Dyn, Dyn>,
-    /// Generalized force, then generalized acceleration.
-    work: DVector<f64>,
-    /// Displacement of the joint coordinates over the step.
-    displacement: Vec<f64>,
+    /// Inverse of the constant mass matrix in the joint coordinates, from rapier's LU factors
+    /// (the rig's matrix is diagonal, so the inverse is exact to rounding).
+    inverse_mass: DMatrix<f64>,
+    /// Generalized force.
+    force: DVector<f64>,
+    /// Generalized acceleration.
+    acceleration: DVector<f64>,
+    /// Displacement of the joint coordinates since rapier's last `apply_displacements` (module
+    /// doc).
+    pending: Vec<f64>,
     /// Each moving body's Jacobian, in link order.
     jacobians: Vec<BodyJacobian>,
 }
@@ -236,6 +243,13 @@ impl Stepper {
             .get_multibody(multibody)
             .expect("the index was just read");
         let n = mb.ndofs();
+        let inverse_mass = mb
+            .inv_augmented_mass()
+            .try_inverse()
+            .ok_or(GearError::Geometry {
+                field: "coupling",
+                reason: "rapier's mass matrix of the rig is singular".into(),
+            })?;
         let jacobians = mb
             .links()
             .skip(1)
@@ -259,9 +273,10 @@ impl Stepper {
             .collect();
         Ok(Self {
             multibody,
-            mass: mb.inv_augmented_mass().clone(),
-            work: DVector::zeros(n),
-            displacement: vec![0.0; n],
+            inverse_mass,
+            force: DVector::zeros(n),
+            acceleration: DVector::zeros(n),
+            pending: vec![0.0; n],
             jacobians,
         })
     }
@@ -280,64 +295,71 @@ impl Stepper {
 
     /// Body `body`'s (a [`Self::body_index`]) displacement `J_i[row] q` along row `row` of its
     /// body velocity since the joint coordinates were zero, and its rate `J_i[row] v` (module
-    /// doc).
-    fn motion(&self, world: &PhysicsWorld, body: usize, row: usize) -> (f64, f64) {
-        let mb = self.multibody(world);
+    /// doc), on the rig's multibody `mb` ([`Self::multibody`]).
+    fn motion(&self, mb: &Multibody, body: usize, row: usize) -> (f64, f64) {
         let v = mb.generalized_velocity();
         let entries = self.jacobians[body].entries.iter().filter(|e| e.row == row);
         entries.fold((0.0, 0.0), |(q, w), e| {
             let joint = mb.link(e.link).expect("a rig link").joint();
-            (q + e.value * coordinate(joint), w + e.value * v[e.dof])
+            let qe = coordinate(joint) + self.pending[e.dof];
+            (q + e.value * qe, w + e.value * v[e.dof])
         })
     }
 
     /// One step `h` (module doc): the generalized force `sum_i J_i^T [f_i; t_i]` of the bodies'
     /// user forces and torques (about their centres of mass), `v <- v + h M^-1 Q`,
-    /// `q <- q + h v`. The bodies keep the poses and velocities of the last
-    /// [`Self::sync_bodies`].
+    /// `q <- q + h v` (the displacement held until [`Self::sync_bodies`]). The bodies keep the
+    /// poses and velocities of the last [`Self::sync_bodies`].
     fn step(&mut self, world: &mut PhysicsWorld, h: f64) {
         let bodies = &world.bodies;
         let mb = world
             .multibody_joints
             .get_multibody_mut(self.multibody)
             .expect("built with the rig");
-        self.work.fill(0.0);
+        self.force.fill(0.0);
         for jacobian in &self.jacobians {
             let rb = &bodies[jacobian.body];
             let (f, t) = (rb.user_force(), rb.user_torque());
             let wrench = [f.x, f.y, f.z, t.x, t.y, t.z];
             for e in &jacobian.entries {
-                self.work[e.dof] += e.value * wrench[e.row];
+                self.force[e.dof] += e.value * wrench[e.row];
             }
         }
-        self.mass.solve_mut(&mut self.work);
-        mb.generalized_velocity_mut().axpy(h, &self.work, 1.0);
+        self.acceleration
+            .gemv(1.0, &self.inverse_mass, &self.force, 0.0);
+        mb.generalized_velocity_mut()
+            .axpy(h, &self.acceleration, 1.0);
         for (d, v) in self
-            .displacement
+            .pending
             .iter_mut()
             .zip(mb.generalized_velocity().iter())
         {
-            *d = h * v;
+            *d += h * v;
         }
-        mb.apply_displacements(&self.displacement);
     }
 
-    /// rapier's forward kinematics of the joint coordinates into the bodies' poses, and each
-    /// body's velocity `J_i v`.
+    /// The pending displacement into rapier's joint coordinates, rapier's forward kinematics of
+    /// them into the bodies' poses, and each body's velocity `J_i v`.
     fn sync_bodies(&mut self, world: &mut PhysicsWorld) {
         let bodies = &mut world.bodies;
         let mb = world
             .multibody_joints
             .get_multibody_mut(self.multibody)
             .expect("built with the rig");
+        mb.apply_displacements(&self.pending);
+        self.pending.fill(0.0);
         mb.forward_kinematics(bodies, false);
         mb.update_rigid_bodies(bodies, false);
         // The root (the fixed rack) does not move.
-        for (i, link) in mb.links().enumerate().skip(1) {
-            let v = mb.body_jacobian(i) * mb.generalized_velocity();
-            let rb = &mut bodies[link.rigid_body_handle()];
-            rb.set_linvel(Vector::new(v[0], v[1], v[2]), false);
-            rb.set_angvel(Vector::new(v[3], v[4], v[5]), false);
+        let v = mb.generalized_velocity();
+        for jacobian in &self.jacobians {
+            let mut w = [0.0; 6];
+            for e in &jacobian.entries {
+                w[e.row] += e.value * v[e.dof];
+            }
+            let rb = &mut bodies[jacobian.body];
+            rb.set_linvel(Vector::new(w[0], w[1], w[2]), false);
+            rb.set_angvel(Vector::new(w[3], w[4], w[5]), false);
         }
     }
 }
@@ -475,9 +497,10 @@ impl RapierRig {
     /// Evaluates the mesh of every pinion from the joint coordinates and their rates into
     /// `self.loads` (module doc).
     pub fn evaluate_meshes(&mut self) {
+        let mb = self.stepper.multibody(&self.world);
         for k in 0..self.spec.pinions {
-            let (x, x_rate) = self.pinion_travel(k);
-            let (angle, rate) = self.pinion_turn(k);
+            let (x, x_rate) = self.pinion_travel(mb, k);
+            let (angle, rate) = self.pinion_turn(mb, k);
             self.spec.mesh.evaluate_pinion(
                 (x, angle),
                 (x_rate, rate),
@@ -507,15 +530,16 @@ impl RapierRig {
     }
 
     /// Advances the multibody one substep under the bodies' forces and torques, through
-    /// rapier's multibody API (module doc). `self.world.step()` takes the same step through
-    /// rapier's pipeline.
+    /// rapier's multibody API (module doc). After [`Self::sync_bodies`], `self.world.step()`
+    /// takes the same step through rapier's pipeline.
     pub fn integrate(&mut self) {
         self.stepper.step(&mut self.world, self.spec.substep);
     }
 
-    /// Puts the rig's state into the world's bodies: rapier's forward kinematics of the joint
-    /// coordinates and each body's velocity (module doc). The mesh does not read them; the
-    /// prototype calls this once per string substep.
+    /// Puts the rig's state into the world's joints and bodies: the displacement of the steps
+    /// since the last call into rapier's joint coordinates, rapier's forward kinematics of them
+    /// and each body's velocity (module doc). The mesh does not read them; the prototype calls
+    /// this once per string substep.
     pub fn sync_bodies(&mut self) {
         self.stepper.sync_bodies(&mut self.world);
     }
@@ -528,7 +552,7 @@ impl RapierRig {
         for (k, &h) in self.pinions.iter().enumerate() {
             // The torques about the pinion's centre of mass, on its axis, where the joint
             // coordinates put it (the body's pose is the last synchronised one).
-            let c = Vector::new(self.pinion_travel(k).0, r, 0.0);
+            let c = Vector::new(self.pinion_travel(self.multibody(), k).0, r, 0.0);
             let rb = &mut self.world.bodies[h];
             rb.reset_forces(false);
             rb.reset_torques(false);
@@ -545,39 +569,45 @@ impl RapierRig {
         }
     }
 
-    /// Pinion k's centre along X (m) and its velocity (m/s), from the joint coordinates.
-    fn pinion_travel(&self, k: usize) -> (f64, f64) {
-        let (x, v) = self.stepper.motion(&self.world, self.pinion_index[k], 0);
+    /// The rig's multibody in the world.
+    fn multibody(&self) -> &Multibody {
+        self.stepper.multibody(&self.world)
+    }
+
+    /// Pinion k's centre along X (m) and its velocity (m/s), from the joint coordinates of the
+    /// rig's multibody `mb`.
+    fn pinion_travel(&self, mb: &Multibody, k: usize) -> (f64, f64) {
+        let (x, v) = self.stepper.motion(mb, self.pinion_index[k], 0);
         (self.spec.start_travel + self.spec.pinion_offset(k) + x, v)
     }
 
     /// Carriage travel along X from its start (m); 0 when held.
     pub fn carriage_travel(&self) -> f64 {
         self.carriage_index
-            .map_or(0.0, |c| self.stepper.motion(&self.world, c, 0).0)
+            .map_or(0.0, |c| self.stepper.motion(self.multibody(), c, 0).0)
     }
 
     /// Carriage velocity along X (m/s).
     pub fn carriage_velocity(&self) -> f64 {
         self.carriage_index
-            .map_or(0.0, |c| self.stepper.motion(&self.world, c, 0).1)
+            .map_or(0.0, |c| self.stepper.motion(self.multibody(), c, 0).1)
     }
 
     /// Pinion k's angle about -Z (rad, unwrapped: its start less its turn about Z) and its rate
-    /// (rad/s), from the joint coordinates.
-    fn pinion_turn(&self, k: usize) -> (f64, f64) {
-        let (turn, rate) = self.stepper.motion(&self.world, self.pinion_index[k], 5);
+    /// (rad/s), from the joint coordinates of the rig's multibody `mb`.
+    fn pinion_turn(&self, mb: &Multibody, k: usize) -> (f64, f64) {
+        let (turn, rate) = self.stepper.motion(mb, self.pinion_index[k], 5);
         (self.start_angles[k] - turn, -rate)
     }
 
     /// Pinion k's angular velocity about -Z (rad/s).
     pub fn pinion_rate(&self, k: usize) -> f64 {
-        self.pinion_turn(k).1
+        self.pinion_turn(self.multibody(), k).1
     }
 
     /// Pinion k's angle about -Z (rad, unwrapped): its start less its turn about Z.
     pub fn pinion_angle(&self, k: usize) -> f64 {
-        self.pinion_turn(k).0
+        self.pinion_turn(self.multibody(), k).0
     }
 
     /// Pinion k's body state, as the world's bodies hold it since the last

@@ -26,7 +26,7 @@ use urdf_rs::{
 
 use super::error::{PrototypeError, UrdfError, UrdfErrorKind};
 use super::string::StringElements;
-use super::urdf_loader::read_robot;
+use super::urdf_loader::{KinematicTree, read_robot, tree_of};
 use crate::gear::GearGeometry;
 use crate::gear::solid::PinionSolid;
 use crate::scenario::{Drillstring, MassModel, Scenario, TopConnection, named_meshes};
@@ -887,6 +887,8 @@ pub fn rig_only_urdf(rig: &RigParams, s: &Scenario) -> Result<String, PrototypeE
 pub struct RigDrawing {
     /// The rig's links and joints (the generated rig's, or those of the file `rig.urdf` names).
     pub robot: Robot,
+    /// The same, validated: the kinematic tree the viewer poses the links on.
+    pub tree: KinematicTree,
     /// `(filename as the URDF writes it, file contents)` for each mesh the robot names.
     pub meshes: Vec<(String, Vec<u8>)>,
     /// The gear the pinions and the rack are cut to.
@@ -897,8 +899,10 @@ pub struct RigDrawing {
 /// its own URDF with its mesh files read from beside it (a missing one is an error naming it).
 pub fn rig_drawing(rig: &RigParams) -> Result<RigDrawing, PrototypeError> {
     let Some(path) = &rig.urdf else {
+        let robot = rig_only_robot(rig);
         return Ok(RigDrawing {
-            robot: rig_only_robot(rig),
+            tree: tree_of(&robot, std::path::Path::new("the generated rig URDF"))?,
+            robot,
             meshes: rig_meshes(rig)
                 .into_iter()
                 .map(|(name, text)| (name.to_owned(), text.into_bytes()))
@@ -923,6 +927,7 @@ pub fn rig_drawing(rig: &RigParams) -> Result<RigDrawing, PrototypeError> {
         })
         .collect::<Result<Vec<_>, UrdfError>>()?;
     Ok(RigDrawing {
+        tree: tree_of(&robot, path)?,
         robot,
         meshes,
         gear: rig.gear,

@@ -152,9 +152,13 @@ impl KinematicTree {
 
 /// Reads and validates a URDF file.
 pub fn load_file(path: &Path) -> Result<KinematicTree, UrdfError> {
-    let robot = read_robot(path)?;
-    validate(&robot).map_err(|kind| UrdfError {
-        file: path.to_owned(),
+    tree_of(&read_robot(path)?, path)
+}
+
+/// Validates urdf-rs's parse of a URDF; `file` names it in errors.
+pub fn tree_of(robot: &urdf_rs::Robot, file: &Path) -> Result<KinematicTree, UrdfError> {
+    validate(robot).map_err(|kind| UrdfError {
+        file: file.to_owned(),
         kind,
     })
 }
@@ -171,10 +175,7 @@ pub fn read_robot(path: &Path) -> Result<urdf_rs::Robot, UrdfError> {
 
 /// Parses and validates URDF text; `file` names it in errors.
 pub fn parse_str(text: &str, file: &Path) -> Result<KinematicTree, UrdfError> {
-    validate(&robot_of(text, file)?).map_err(|kind| UrdfError {
-        file: file.to_owned(),
-        kind,
-    })
+    tree_of(&robot_of(text, file)?, file)
 }
 
 /// urdf-rs's parse of URDF text; `file` names it in errors.

@@ -15,7 +15,7 @@ use urdf_rs::{Geometry, JointType, Robot};
 use super::error::{VizError, log_err};
 use super::eye::EyeFrame;
 use crate::prototype::urdf_gen::{RigDrawing, names};
-use crate::prototype::urdf_loader::pose_of;
+use crate::prototype::urdf_loader::{KinematicTree, pose_of};
 use crate::results::Record;
 
 /// Length of the arrow of the largest tooth normal force of the run (m): under half the
@@ -96,31 +96,27 @@ impl Motion {
     }
 }
 
-/// The world height of `link`'s frame at each sample (m): its height with every joint at zero,
-/// plus the derrick's deflection, plus the carriage's displacement along its guide's axis in the
-/// world when the link rides on the carriage.
-pub(super) fn link_height(robot: &Robot, link: &str, m: &Motion) -> Vec<f64> {
-    // The joints from the root down to `link`.
-    let mut chain = Vec::new();
-    let mut at = link;
-    while let Some(j) = robot.joints.iter().find(|j| j.child.link == at) {
-        chain.push(j);
-        at = &j.parent.link;
-    }
-    let (mut t, mut q) = (DVec3::ZERO, DQuat::IDENTITY);
-    let mut guide_up = 0.0;
-    for j in chain.iter().rev() {
-        let (tj, qj) = origin(&j.origin);
-        if j.name == names::CARRIAGE_GUIDE {
-            guide_up = (q * qj * DVec3::from(*j.axis.xyz)).z;
-        }
-        t += q * tj;
-        q *= qj;
-    }
+/// The world height of `link`'s frame at each sample (m): its height with every joint at zero
+/// (`KinematicTree::zero_poses`), plus the derrick's deflection, plus the carriage's
+/// displacement along its guide's axis in the world when the link rides on the carriage.
+pub(super) fn link_height(tree: &KinematicTree, link: &str, m: &Motion) -> Vec<f64> {
+    let poses = tree.zero_poses();
+    let l = tree.link(link);
+    let z = l.map_or(0.0, |l| poses[l].translation.z);
+    // The joints from `link` up to the root.
+    let above = std::iter::successors(l.and_then(|l| tree.links[l].parent_joint), |&j| {
+        tree.links[tree.joints[j].parent].parent_joint
+    });
+    let guide_up = above
+        .map(|j| &tree.joints[j])
+        .find(|j| j.name == names::CARRIAGE_GUIDE)
+        .map_or(0.0, |j| {
+            (poses[j.parent].rotation * j.origin.rotation * j.axis).z
+        });
     m.derrick
         .iter()
         .zip(&m.guide)
-        .map(|(d, g)| t.z + d + guide_up * g)
+        .map(|(d, g)| z + d + guide_up * g)
         .collect()
 }
 
@@ -462,4 +458,33 @@ pub(super) fn log_tooth_loads(
         ]
     });
     Ok(Some(EyeFrame::fitting(corners, [1.0, 0.0, 0.08])))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::prototype::urdf_gen::{RigParams, rig_drawing};
+
+    /// On the reference rig (`docs/urdf.md`: the carriage guide prismatic along the vertical
+    /// mast, z up) a link the carriage carries rises one for one with the guide coordinate, a
+    /// link of the mast does not, and both rise with the derrick's deflection: the chain from
+    /// the link to the root decides, not the link's name.
+    #[test]
+    fn link_heights_follow_the_joints_above_the_link() {
+        let d = rig_drawing(&RigParams::reference()).expect("the reference rig draws");
+        let m = Motion {
+            derrick: vec![0.0, 0.0, 0.01],
+            guide: vec![0.0, 2.0, 2.0],
+            rack_zero: 0.0,
+            pinions: Vec::new(),
+        };
+        let top = link_height(&d.tree, names::TOP_DRIVE, &m);
+        let rack = link_height(&d.tree, names::RACK, &m);
+        // Sums of three terms of order 10 m: a few ulps of 10 m.
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(close(top[1] - top[0], 2.0), "{top:?}");
+        assert!(close(top[2] - top[1], 0.01), "{top:?}");
+        assert!(close(rack[1], rack[0]), "{rack:?}");
+        assert!(close(rack[2] - rack[1], 0.01), "{rack:?}");
+    }
 }

@@ -208,7 +208,7 @@ impl RerunSink {
         let gear = rig::log_tooth_loads(&self.rec, prefix, drawing, &motion, r, TIMELINE)?;
         // The string in the top drive's frame, from its origin down to the BHA, cut at
         // `STRING_SHOWN_BELOW_FLOOR` derrick heights below the floor.
-        let td = rig::link_height(&drawing.robot, names::TOP_DRIVE, &motion);
+        let td = rig::link_height(&drawing.tree, names::TOP_DRIVE, &motion);
         let z_cut = -STRING_SHOWN_BELOW_FLOOR * s.rig.derrick.height;
         let length = s.drillstring.length;
         let n = segments.max(1);
