@@ -31,7 +31,7 @@
 //! and a cosine per pinion) once per string substep, with rapier's forward kinematics, its most
 //! expensive part of the step ([`RapierRig::sync_bodies`]); in between, a coordinate is rapier's
 //! plus the displacement not yet handed over. So the world's bodies and joints hold the rig's
-//! state at each string substep, and the mesh, which reads neither, is not held to it.
+//! state at each string substep; the mesh reads the coordinates so completed, never the poses.
 //! `tests/gear.rs` checks the step against symplectic Euler in closed form and rapier's own
 //! pipeline step, the coordinate readout against rapier's forward kinematics, and the planar rig
 //! against this rig.
