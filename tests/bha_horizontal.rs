@@ -5,8 +5,10 @@
 
 use std::f64::consts::PI;
 use std::path::Path;
-use std::process::{Command, Output};
 
+mod common;
+
+use common::rackdrill;
 use rackdrill::bha::equations::{BhaModel, StringFriction, state};
 use rackdrill::bha::well_coupling::{WellLoads, resolve};
 use rackdrill::bha::{BhaScenario, run_scenario};
@@ -351,14 +353,6 @@ fn horizontal_run_reports_the_weight_on_bit_derived_from_the_hook_load() {
         Some(m.control_voltage)
     );
     assert_eq!(out.record.time.last(), Some(&21.0));
-}
-
-fn rackdrill(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
 }
 
 #[test]

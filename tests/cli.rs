@@ -1,25 +1,10 @@
 //! The `rackdrill` binary: JSON schema, physically sensible values, and bad-input exit codes.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn rackdrill(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
+mod common;
 
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = rackdrill(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
+use common::{rackdrill, rackdrill_json as json};
 
 fn value(j: &serde_json::Value, name: &str) -> f64 {
     j["metrics"][name]["value"]

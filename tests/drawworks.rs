@@ -2,8 +2,10 @@
 //! the rack-and-pinion rig, the prototype against the analytical model, and bad tables.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
+mod common;
+
+use common::{rackdrill, rackdrill_json};
 use rackdrill::analytical::chain::ChainParams;
 use rackdrill::analytical::wob_control::WobLoop;
 use rackdrill::scenario::{Operation, RigKind, STANDARD_GRAVITY, Scenario};
@@ -12,25 +14,6 @@ fn scenario() -> Scenario {
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/tripping_out_drawworks.toml");
     Scenario::load(&path).unwrap()
-}
-
-fn rackdrill(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
-
-/// The JSON document a successful `rackdrill` run prints.
-fn rackdrill_json(args: &[&str]) -> serde_json::Value {
-    let out = rackdrill(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
 }
 
 /// The lower natural frequency (Hz) of the block on the rope (`k_r`, to a held drum) carrying the

@@ -1,26 +1,13 @@
 //! The prototype through the CLI and on the drilling scenario.
 
 use std::path::Path;
-use std::process::Command;
 
+mod common;
+
+use common::rackdrill_json as run_json;
 use rackdrill::analytical;
 use rackdrill::prototype::{self, scenario_run::Fidelity};
 use rackdrill::scenario::{MassModel, Scenario};
-
-/// Runs the CLI from the crate root, asserts success and parses its JSON output.
-fn run_json(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
 
 /// `run --model both --json`: every analytical metric with both values, the unit and
 /// `rel_diff = (prototype - analytical) / |analytical|`.

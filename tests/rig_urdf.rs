@@ -3,9 +3,10 @@
 //! rapier rig, and the errors of a bad rig URDF.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 mod common;
+
+use common::rackdrill;
 
 use rackdrill::prototype::scenario_run::{Fidelity, params};
 use rackdrill::prototype::urdf_gen::{URDF_FILE, rig_drawing, rig_meshes, rig_only_urdf};
@@ -15,14 +16,6 @@ const SCENARIO: &str = "assets/scenarios/tripping_three_pinions.toml";
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn rackdrill(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 /// The scenario takes the rig's keys from the URDF's text: 3 pinions, the `<mimic>` multiplier

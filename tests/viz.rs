@@ -5,6 +5,9 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+mod common;
+
+use common::rackdrill;
 use rackdrill::analytical::run::run;
 use rackdrill::scenario::Scenario;
 use rackdrill::viz::RerunSink;
@@ -222,14 +225,6 @@ fn tension_colour_map() {
     assert_eq!(diverging_rgb(1.0, 0.0), [255, 255, 255]);
 }
 
-fn rackdrill_bin(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_rackdrill"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
-
 /// Runs the CLI with `args` and `--rerun save=FILE` into a temporary file, asserts the exit
 /// code 0 and a non-empty file, and returns the file's chunks.
 fn saved_chunks(args: &[&str]) -> Vec<Chunk> {
@@ -238,7 +233,7 @@ fn saved_chunks(args: &[&str]) -> Vec<Chunk> {
     let save = format!("save={}", file.display());
     let mut all = args.to_vec();
     all.extend(["--rerun", save.as_str()]);
-    let out = rackdrill_bin(&all);
+    let out = rackdrill(&all);
     assert!(
         out.status.success(),
         "{}",
@@ -355,7 +350,7 @@ fn save_into(dir: &Path, args: &[&str], code: i32) -> std::path::PathBuf {
     let save = format!("save={}", file.display());
     let mut all = args.to_vec();
     all.extend(["--rerun", save.as_str()]);
-    let out = rackdrill_bin(&all);
+    let out = rackdrill(&all);
     assert_eq!(
         out.status.code(),
         Some(code),
@@ -441,7 +436,7 @@ fn run_blueprint_and_rate() {
         rerun::Transform3D::descriptor_translation(),
     );
     let csv = dir.path().join("lr.csv");
-    let out = rackdrill_bin(&[
+    let out = rackdrill(&[
         "run",
         "assets/scenarios/load_reversal.toml",
         "--model",
@@ -685,7 +680,7 @@ fn torque_drag_prototype_saves_the_string_in_its_borehole() {
         "prototype",
         "--json",
     ];
-    let out = rackdrill_bin(&[&plain_args[..], &["--rerun", save.as_str()]].concat());
+    let out = rackdrill(&[&plain_args[..], &["--rerun", save.as_str()]].concat());
     assert_eq!(
         out.status.code(),
         Some(0),
@@ -695,7 +690,7 @@ fn torque_drag_prototype_saves_the_string_in_its_borehole() {
     let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(j["segments"], 30);
     // Recording does not change the run: the same means without `--rerun`, to the bit.
-    let plain = rackdrill_bin(&plain_args);
+    let plain = rackdrill(&plain_args);
     let p: serde_json::Value = serde_json::from_slice(&plain.stdout).unwrap();
     assert_eq!(j["hook_load"], p["hook_load"]);
     assert_eq!(j["surface_torque"], p["surface_torque"]);
