@@ -229,16 +229,7 @@ fn tension_colour_map() {
 /// code 0 and a non-empty file, and returns the file's chunks.
 fn saved_chunks(args: &[&str]) -> Vec<Chunk> {
     let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("out.rrd");
-    let save = format!("save={}", file.display());
-    let mut all = args.to_vec();
-    all.extend(["--rerun", save.as_str()]);
-    let out = rackdrill(&all);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let file = save_into(dir.path(), args, 0);
     assert!(std::fs::metadata(&file).unwrap().len() > 0);
     rrd_chunks(&file)
 }
@@ -364,18 +355,12 @@ fn save_into(dir: &Path, args: &[&str], code: i32) -> std::path::PathBuf {
 /// plots and no rig drawing (`docs/viewer.md`, "The rig from its URDF").
 #[test]
 fn drawworks_run_is_plotted_not_drawn() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = save_into(
-        dir.path(),
-        &[
-            "run",
-            "assets/scenarios/tripping_out_drawworks.toml",
-            "--duration",
-            "2",
-        ],
-        0,
-    );
-    let chunks = rrd_chunks(&file);
+    let chunks = saved_chunks(&[
+        "run",
+        "assets/scenarios/tripping_out_drawworks.toml",
+        "--duration",
+        "2",
+    ]);
     let paths: Vec<String> = chunks.iter().map(|c| c.entity_path().to_string()).collect();
     assert!(
         paths.iter().any(|p| p.starts_with("/plots/hook_load/")),
