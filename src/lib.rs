@@ -13,6 +13,7 @@
 
 pub mod analytical;
 pub mod bha;
+pub mod budget;
 pub mod cli;
 pub mod error;
 pub mod gear;

@@ -71,6 +71,9 @@ pub struct RunOptions {
     pub coupling: Option<GearCoupling>,
     /// Simulated time (s) replacing the scenario's `simulation.duration`.
     pub duration: Option<f64>,
+    /// Lift the run-size guards (`crate::budget`, `docs/scenario.md`, "Run-size guards"):
+    /// run an input whose estimated memory or step count passes the stated bounds.
+    pub allow_large: bool,
 }
 
 impl Default for RunOptions {
@@ -80,6 +83,7 @@ impl Default for RunOptions {
             fidelity: FidelityChoice::Ideal,
             coupling: None,
             duration: None,
+            allow_large: false,
         }
     }
 }
@@ -132,17 +136,26 @@ struct Kind {
 /// model for a BHA scenario (`model`, `fidelity` and `coupling` are the rig's and do not
 /// apply), else the chosen rig model(s).
 pub fn run_file(path: &Path, opts: &RunOptions) -> Result<FileRun, Error> {
-    let text = read_text(path)?;
-    let kind: Kind = parse_toml(&text, path)?;
+    run_text(&read_text(path)?, path, opts)
+}
+
+/// [`run_file`] on the text of a scenario file (`path` names it in errors and resolves the
+/// files it names): the entry point of a design study (`crate::study`), which edits the
+/// scenario's keys and runs the edited text. The run-size guards (`crate::budget`) check the
+/// scenario before anything is built, unless `opts.allow_large`.
+pub fn run_text(text: &str, path: &Path, opts: &RunOptions) -> Result<FileRun, Error> {
+    let kind: Kind = parse_toml(text, path)?;
     if kind.model.as_deref() == Some("bha") {
-        let sc = BhaScenario::parse(&text, path)?;
-        let out = crate::bha::run(&sc, duration(opts.duration, sc.simulation.duration)?)?;
+        let sc = BhaScenario::parse(text, path)?;
+        let duration = duration(opts.duration, sc.simulation.duration)?;
+        crate::budget::guard_bha(&sc, path, duration, opts.allow_large)?;
+        let out = crate::bha::run(&sc, duration)?;
         return Ok(FileRun {
             scenario: None,
             runs: Runs::One(out),
         });
     }
-    let scenario = crate::scenario::load_str(&text, path)?;
+    let scenario = crate::scenario::load_str(text, path)?;
     let duration = duration(opts.duration, scenario.simulation.duration)?;
     if opts.coupling.is_some() && scenario.gear.is_none() {
         return Err(Error::Usage(format!(
@@ -151,6 +164,7 @@ pub fn run_file(path: &Path, opts: &RunOptions) -> Result<FileRun, Error> {
         )));
     }
     let fidelity = opts.fidelity.fidelity(opts.coupling);
+    crate::budget::guard_scenario(&scenario, path, duration, opts.model, opts.allow_large)?;
     let proto = || prototype::run(&scenario, duration, fidelity);
     let runs = match opts.model {
         ModelChoice::Analytical => Runs::One(analytical::run::run(&scenario, duration)?),

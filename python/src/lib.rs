@@ -103,6 +103,7 @@ fn run<'py>(
             .map(|c| choice::<GearCoupling>(py, "coupling", c))
             .transpose()?,
         duration,
+        allow_large: false,
     };
     let done = py
         .detach(|| rackdrill::run::run_file(&scenario_path, &opts))

@@ -51,6 +51,7 @@ pub fn run(args: &RunArgs) -> CmdResult {
         fidelity: args.fidelity,
         coupling: args.coupling,
         duration: args.duration,
+        allow_large: false,
     };
     let FileRun { scenario, runs } = run_file(&path, &opts)?;
     let outputs = runs.outputs();
