@@ -26,6 +26,7 @@ pub mod rigs;
 pub mod run;
 pub mod scenario;
 pub mod string3d;
+pub mod study;
 pub mod validation;
 pub mod viz;
 pub mod well;

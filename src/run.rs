@@ -10,10 +10,8 @@ use serde_json::Value;
 
 use crate::analytical;
 use crate::bha::BhaScenario;
-use crate::bha::params::ControlKind;
-use crate::bha::sweep::{Shard, SweepPoint, grid, sweep_points};
 use crate::error::Error;
-use crate::input::{InputError, parse_toml, read_text};
+use crate::input::{parse_toml, read_text};
 use crate::prototype;
 use crate::prototype::Fidelity;
 use crate::results::RunOutput;
@@ -21,9 +19,10 @@ use crate::results::output::comparison_json;
 use crate::scenario::{GearCoupling, Scenario};
 
 /// Which model runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ValueEnum)]
 pub enum ModelChoice {
     /// The analytical model (the seed's, n = 1, unless the scenario asks for more elements).
+    #[default]
     Analytical,
     /// The rapier virtual prototype (at `--fidelity`, the scenario's n elements).
     Prototype,
@@ -32,9 +31,10 @@ pub enum ModelChoice {
 }
 
 /// How much of the rig the prototype models (`docs/prototype.md`, "Fidelity").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, ValueEnum)]
 pub enum FidelityChoice {
     /// Rigid derrick, ideal drive where the operation allows it, the scenario's coupling.
+    #[default]
     Ideal,
     /// The analytical model's physics: as `ideal` with the rigid coupling.
     Verification,
@@ -177,6 +177,19 @@ pub fn run_text(text: &str, path: &Path, opts: &RunOptions) -> Result<FileRun, E
     })
 }
 
+/// Reads a scenario's text as [`run_text`] does, without running it: the input errors that
+/// every run of it would report (a design study checks its base scenario with this before
+/// its first point).
+pub fn check_text(text: &str, path: &Path) -> Result<(), Error> {
+    let kind: Kind = parse_toml(text, path)?;
+    if kind.model.as_deref() == Some("bha") {
+        BhaScenario::parse(text, path)?;
+    } else {
+        crate::scenario::load_str(text, path)?;
+    }
+    Ok(())
+}
+
 /// `--duration` if given (a positive number of seconds), else the scenario's.
 pub(crate) fn duration(given: Option<f64>, scenario: f64) -> Result<f64, Error> {
     match given {
@@ -186,73 +199,4 @@ pub(crate) fn duration(given: Option<f64>, scenario: f64) -> Result<f64, Error> 
         ))),
         None => Ok(scenario),
     }
-}
-
-/// The grid of one sweep: the axes (`crate::bha::sweep::axis`), the simulated time per point
-/// and the shard to run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepGrid {
-    /// Set top speeds (rad/s).
-    pub speeds: Vec<f64>,
-    /// Applied WOB (N).
-    pub wobs: Vec<f64>,
-    /// Simulated time per point (s), replacing the scenario's.
-    pub duration: Option<f64>,
-    /// Only this shard of the grid, if given.
-    pub shard: Option<Shard>,
-    /// The top-drive controller, replacing the scenario's `drive.control`, if given.
-    pub control: Option<ControlKind>,
-}
-
-impl SweepGrid {
-    /// The `(top_speed, applied_wob)` points to run: the grid in grid order
-    /// ([`crate::bha::sweep::grid`]), or the shard's points in that order.
-    pub fn points(&self) -> Vec<(f64, f64)> {
-        let points = grid(&self.speeds, &self.wobs);
-        match self.shard {
-            Some(shard) => shard.select(points),
-            None => points,
-        }
-    }
-}
-
-/// Runs the stick-slip map of a BHA scenario file over `spec` (in grid order, or the shard's
-/// points in that order); `on_done` is called once per finished point, from worker threads.
-/// A scenario with a `[well]` table is rejected: its hook load sets the WOB the sweep varies.
-pub fn sweep_file<F>(path: &Path, spec: &SweepGrid, on_done: F) -> Result<Vec<SweepPoint>, Error>
-where
-    F: Fn() + Sync,
-{
-    let sc = sweep_scenario(path, spec.duration, spec.control)?;
-    Ok(sweep_points(&sc, &spec.points(), on_done))
-}
-
-/// The BHA scenario a sweep runs: loaded from `path`, with `duration` (s) replacing its
-/// simulated time and `control` its `drive.control` when given (the file must then hold the
-/// controller's table). A scenario with a `[well]` table is rejected: its hook load sets
-/// the WOB the sweep varies.
-pub fn sweep_scenario(
-    path: &Path,
-    duration: Option<f64>,
-    control: Option<ControlKind>,
-) -> Result<BhaScenario, Error> {
-    let mut sc = BhaScenario::load(path)?;
-    if sc.well.is_some() {
-        return Err(InputError::invalid(
-            path,
-            "well",
-            "the sweep sets axial.applied_wob, which the [well] table derives from well.hook_load",
-        )
-        .into());
-    }
-    if let Some(d) = duration {
-        sc.simulation.duration = d;
-    }
-    if let Some(c) = control {
-        sc.drive.control = c;
-    }
-    if duration.is_some() || control.is_some() {
-        sc.validate()?;
-    }
-    Ok(sc)
 }

@@ -560,30 +560,27 @@ fn detournay_law_drills_steadily_with_the_mean_torque_of_its_mean_weight() {
 
 #[test]
 fn sweep_command_writes_a_stick_slip_map() {
-    use rackdrill::cli::bha::{SweepArgs, run_sweep};
+    use rackdrill::cli::sweep::{SweepArgs, run_sweep};
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("map.csv");
     let args = SweepArgs {
         scenario: REFERENCE.into(),
-        speeds: "10:40:2".into(),
-        wobs: "100000:100000:1".into(),
+        speeds: Some("10:40:2".into()),
+        wobs: Some("100000:100000:1".into()),
         out: out.clone(),
         duration: Some(35.0),
-        shard: None,
-        control: None,
-        json: false,
-        rerun: Default::default(),
+        ..Default::default()
     };
     assert_eq!(run_sweep(&args).unwrap(), 2);
     let csv = std::fs::read_to_string(&out).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
     assert!(
-        rows[0].starts_with("top_speed [rad/s],applied_wob [N],stick_fraction [-]"),
+        rows[0].starts_with("point,axial.applied_wob,drive.top_speed,stick_fraction [-]"),
         "{}",
         rows[0]
     );
     assert_eq!(rows.len(), 3);
-    let stick = |row: &str| row.split(',').nth(2).unwrap().parse::<f64>().unwrap();
+    let stick = |row: &str| row.split(',').nth(3).unwrap().parse::<f64>().unwrap();
     // Same physics as the bisection test: sticks at 10 rad/s, not at 40 rad/s.
     assert!(
         stick(rows[1]) > STICK_SLIP && stick(rows[2]) == 0.0,
@@ -591,14 +588,13 @@ fn sweep_command_writes_a_stick_slip_map() {
     );
     // Bad ranges are rejected with the flag named.
     let bad = SweepArgs {
-        speeds: "10:5:3".into(),
+        speeds: Some("10:5:3".into()),
         ..args.clone()
     };
     let err = run_sweep(&bad).unwrap_err();
     assert_eq!(err.exit_code(), 2);
     assert!(err.to_string().contains("--speeds"), "{err}");
-    // A scenario whose [well] table sets the WOB cannot be swept over WOB (good ranges: they
-    // are checked before the scenario is read).
+    // A scenario whose [well] table sets the WOB cannot be swept over WOB.
     let well = SweepArgs {
         scenario: "assets/scenarios/horizontal_stick_slip.toml".into(),
         ..args

@@ -309,7 +309,7 @@ fn bad_drive_tables_name_the_file_the_key_and_the_reason() {
 
 #[test]
 fn sweep_control_without_its_table_is_bad_input() {
-    use rackdrill::cli::bha::{SweepArgs, run_sweep};
+    use rackdrill::cli::sweep::{SweepArgs, run_sweep};
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(REFERENCE).unwrap();
     let cut = text.find("[drive.pi]").unwrap()..text.find("[axial]").unwrap();
@@ -317,14 +317,13 @@ fn sweep_control_without_its_table_is_bad_input() {
     std::fs::write(&scenario, text.replace(&text[cut], "")).unwrap();
     let args = SweepArgs {
         scenario: scenario.clone(),
-        speeds: "10:10:1".into(),
-        wobs: "100000:100000:1".into(),
+        speeds: Some("10:10:1".into()),
+        wobs: Some("100000:100000:1".into()),
         out: dir.path().join("map.csv"),
         duration: Some(25.0),
-        shard: None,
         control: Some(ControlKind::Impedance),
         json: true,
-        rerun: Default::default(),
+        ..Default::default()
     };
     let e = run_sweep(&args).unwrap_err();
     assert_eq!(e.exit_code(), 2);

@@ -1,5 +1,5 @@
 //! `rackdrill sweep --shard K/N` (docs/scale-out.md): shards run as separate processes of the
-//! built binary, joined with the documented command, give the full sweep's CSV byte for byte.
+//! built binary, joined with the documented command, give the full study's CSV byte for byte.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -7,8 +7,9 @@ use std::process::{Command, Output};
 const SCENARIO: &str = "assets/scenarios/vertical_stick_slip.toml";
 
 /// The join of docs/scale-out.md: the header of one shard file, then every shard's rows sorted
-/// by applied WOB, then top speed (grid order).
-const JOIN: &str = "{ head -n 1 map_1.csv; tail -q -n +2 map_*.csv | LC_ALL=C sort -t, -s -k2,2g -k1,1g; } > map.csv";
+/// by their point index (the first column: point order).
+const JOIN: &str =
+    "{ head -n 1 map_1.csv; tail -q -n +2 map_*.csv | LC_ALL=C sort -t, -k1,1n; } > map.csv";
 
 /// A 4 x 2 grid (8 points: shards of 3, 3 and 2) of 22 s runs, the 20 s transient included.
 fn sweep(dir: &Path, out: &str, shard: Option<&str>) -> Command {

@@ -584,8 +584,8 @@ fn rig_frame_fits_the_drawn_rig() {
     assert!(max >= 0.8, "the rig fills {max} of the half-height");
 }
 
-/// `sweep --rerun`: the three maps as images of 40 pixels per grid point, their tick labels,
-/// and the run of the grid point asked for.
+/// `sweep --rerun`: a map per metric (the stick-slip map's seven) as an image of 40 pixels per
+/// grid point, their tick labels, and the run of the grid point asked for.
 #[test]
 fn sweep_saves_maps_as_images() {
     let dir = tempfile::tempdir().unwrap();
@@ -605,12 +605,20 @@ fn sweep_saves_maps_as_images() {
             "--out",
             csv,
             "--rerun-point",
-            "20,60000",
+            "60000,20",
         ],
         0,
     );
     let chunks = rrd_chunks(&file);
-    for map in ["stick_fraction", "bit_speed_ratio", "stick_slip_frequency"] {
+    for map in [
+        "stick_fraction",
+        "bit_speed_max_ratio",
+        "stick_slip_frequency",
+        "mean_wob",
+        "mean_tob",
+        "bounce_fraction",
+        "impacts_per_second",
+    ] {
         let image = format!("/sweep/{map}/image");
         let format = chunks
             .iter()

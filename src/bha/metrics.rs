@@ -178,11 +178,19 @@ impl BhaMetrics {
         }
     }
 
-    /// The metrics of a BHA run (`rackdrill run`): stick-slip frequency, bit-speed peak,
-    /// stick fraction, mean WOB and TOB, bit bounce and wall impacts (seed 001 §7.1, §8).
+    /// The metrics of a BHA run (`rackdrill run`, a study's default columns): stick fraction,
+    /// bit-speed peak, stick-slip frequency, mean WOB and TOB, bit bounce and wall impacts (seed 001 §7.1, §8).
     pub fn run_set(&self) -> MetricSet {
         let f = self.stick_slip_frequency;
         vec![
+            (
+                "stick_fraction",
+                self.metric(Some(self.stick_fraction), "-", Some(STICK_NOTE)),
+            ),
+            (
+                "bit_speed_max_ratio",
+                self.metric(Some(self.bit_speed_max_ratio), "-", None),
+            ),
             (
                 "stick_slip_frequency",
                 self.metric(
@@ -191,14 +199,6 @@ impl BhaMetrics {
                     f.is_none()
                         .then_some("no stick-slip: the bit never sticks after the transient"),
                 ),
-            ),
-            (
-                "bit_speed_max_ratio",
-                self.metric(Some(self.bit_speed_max_ratio), "-", None),
-            ),
-            (
-                "stick_fraction",
-                self.metric(Some(self.stick_fraction), "-", Some(STICK_NOTE)),
             ),
             ("mean_wob", self.metric(Some(self.mean_wob), "N", None)),
             ("mean_tob", self.metric(Some(self.mean_tob), "N m", None)),

@@ -1,9 +1,9 @@
 //! Command-line interface (clap). Exit codes: 0 success, 1 run failure, 2 bad input.
 
-pub mod bha;
 pub mod compare_rigs;
 pub mod compare_wells;
 mod run;
+pub mod sweep;
 mod table;
 pub mod torque_drag;
 mod urdf;
@@ -27,8 +27,8 @@ enum Command {
     Run(run::RunArgs),
     /// Run the validation cases and print the agreement table (exit 1 if a row fails).
     Validate(validate::ValidateArgs),
-    /// Stick-slip map of the coupled BHA model over top speed and WOB (rayon, CSV).
-    Sweep(bha::SweepArgs),
+    /// A design study: any scenario over any of its keys, on any model (CSV, resumable).
+    Sweep(sweep::SweepArgs),
     /// Vertical versus horizontal BHA: both cases' stick-slip metrics side by side (001, 7.3).
     CompareWells(compare_wells::CompareWellsArgs),
     /// Rack-and-pinion versus drawworks rig: the same tripping run on both, side by side.
@@ -45,7 +45,7 @@ pub fn main() -> i32 {
     let result = match &cli.command {
         Command::Run(args) => run::run(args),
         Command::Validate(args) => validate::run(args),
-        Command::Sweep(args) => bha::run_sweep(args).map(|_| 0),
+        Command::Sweep(args) => sweep::run_sweep(args).map(|_| 0),
         Command::CompareWells(args) => compare_wells::run(args).map(|()| 0),
         Command::CompareRigs(args) => compare_rigs::run(args),
         Command::TorqueDrag(args) => torque_drag::run(args).map(|()| 0),

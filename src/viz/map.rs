@@ -1,6 +1,6 @@
-//! The stick-slip map as a picture (`sweep --rerun`): one grid value per cell, coloured, with
-//! the axis ticks of the grid's top speeds (rad/s) and WOBs (kN). Pure functions, tested
-//! without Rerun; the sink logs the image and its axes in the image's pixel frame.
+//! A study's metric over its first two keys as a picture (`sweep --rerun`): one grid value per
+//! cell, coloured, with the axis ticks of the grid's values. Pure functions, tested without
+//! Rerun; the sink logs the image and its axes in the image's pixel frame.
 
 /// Pixels per grid cell, each side: a 14 x 5 map is 560 x 200 pixels, large enough for the
 /// viewer's nearest-neighbour magnification to keep the cells square-edged.
@@ -9,18 +9,28 @@ pub const CELL: usize = 40;
 /// Colour of a cell without a value (a run that stopped, or no stick-slip period found).
 pub const MISSING: [u8; 3] = [90, 90, 90];
 
-/// One map of the sweep: a value per grid point, `values[i * speeds.len() + j]` at WOB `i`
-/// and speed `j` (the grid order of `crate::bha::sweep::grid`: WOB outer, speed inner).
+/// One axis of a map: the key and the labels of its values, in grid order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapAxis {
+    /// The dotted scenario key (`drive.top_speed`).
+    pub key: String,
+    /// Each value as the study's CSV writes it.
+    pub labels: Vec<String>,
+}
+
+/// One map of a study: a value per grid cell, `values[i * columns.labels.len() + j]` at row
+/// value `i` and column value `j` (the grid order of `crate::study::Design::grid`: the first
+/// key outer, so the first key runs up the rows and the second along the columns).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Map {
-    /// Entity name (`stick_fraction`).
-    pub name: &'static str,
-    /// Title with unit and colour range (`stick fraction [-]`).
+    /// Entity name (the metric: `stick_fraction`).
+    pub name: String,
+    /// Title with unit (`stick_fraction [-]`).
     pub title: String,
-    /// Set top speeds (rad/s), the columns left to right.
-    pub speeds: Vec<f64>,
-    /// Applied WOBs (N), the rows bottom to top.
-    pub wobs: Vec<f64>,
+    /// The second key: the columns left to right.
+    pub columns: MapAxis,
+    /// The first key: the rows bottom to top.
+    pub rows: MapAxis,
     /// Values in grid order; `None` is drawn [`MISSING`].
     pub values: Vec<Option<f64>>,
 }
@@ -61,15 +71,18 @@ impl Map {
 
     /// Image width and height (pixels).
     pub fn size(&self) -> (usize, usize) {
-        (self.speeds.len() * CELL, self.wobs.len() * CELL)
+        (
+            self.columns.labels.len() * CELL,
+            self.rows.labels.len() * CELL,
+        )
     }
 
-    /// The RGB image, row-major from the top-left pixel: the highest WOB on top, the lowest
-    /// speed on the left, each grid cell [`CELL`] pixels square.
+    /// The RGB image, row-major from the top-left pixel: the last row value on top, the first
+    /// column value on the left, each grid cell [`CELL`] pixels square.
     pub fn rgb(&self) -> Vec<u8> {
         let (w, h) = self.size();
         let (lo, hi) = self.range();
-        let (ns, nw) = (self.speeds.len(), self.wobs.len());
+        let (ns, nw) = (self.columns.labels.len(), self.rows.labels.len());
         let mut px = Vec::with_capacity(w * h * 3);
         for y in 0..h {
             let i = nw - 1 - y / CELL;
@@ -84,29 +97,25 @@ impl Map {
     }
 
     /// Tick labels and their positions in the image's pixel frame (x right, y down): below
-    /// the image, the centres of at most 5 speed columns (every `ceil(n / 5)`-th, the first
-    /// one kept), in rad/s to one decimal; left of it, every WOB row's centre, in kN.
+    /// the image, the centres of at most 5 columns (every `ceil(n / 5)`-th, the first one
+    /// kept); left of it, every row's centre. The labels are the values as the CSV writes them.
     pub fn ticks(&self) -> Vec<([f32; 2], String)> {
         let (_, h) = self.size();
         let half = CELL as f32 / 2.0;
-        let every = self.speeds.len().div_ceil(5).max(1);
+        let every = self.columns.labels.len().div_ceil(5).max(1);
         let mut t: Vec<([f32; 2], String)> = self
-            .speeds
+            .columns
+            .labels
             .iter()
             .enumerate()
             .filter(|(j, _)| j % every == 0)
-            .map(|(j, s)| {
-                (
-                    [(j * CELL) as f32 + half, h as f32 + half],
-                    format!("{s:.1}").trim_end_matches(".0").to_owned(),
-                )
-            })
+            .map(|(j, s)| ([(j * CELL) as f32 + half, h as f32 + half], s.clone()))
             .collect();
-        let nw = self.wobs.len();
-        t.extend(self.wobs.iter().enumerate().map(|(i, w)| {
+        let nw = self.rows.labels.len();
+        t.extend(self.rows.labels.iter().enumerate().map(|(i, w)| {
             (
                 [-1.5 * CELL as f32, ((nw - 1 - i) * CELL) as f32 + half],
-                format!("{:.0}", w / 1e3),
+                w.clone(),
             )
         }));
         t
@@ -117,12 +126,19 @@ impl Map {
 mod tests {
     use super::*;
 
+    fn axis(key: &str, labels: &[&str]) -> MapAxis {
+        MapAxis {
+            key: key.into(),
+            labels: labels.iter().map(|s| (*s).to_owned()).collect(),
+        }
+    }
+
     fn map() -> Map {
         Map {
-            name: "stick_fraction",
-            title: "stick fraction [-]".into(),
-            speeds: vec![4.0, 17.0, 30.0],
-            wobs: vec![50e3, 150e3],
+            name: "stick_fraction".into(),
+            title: "stick_fraction [-]".into(),
+            columns: axis("drive.top_speed", &["4", "17", "30"]),
+            rows: axis("axial.applied_wob", &["50000", "150000"]),
             // WOB 50 kN: 0, 0.5, missing; WOB 150 kN: 1, 0.25, 0.
             values: vec![Some(0.0), Some(0.5), None, Some(1.0), Some(0.25), Some(0.0)],
         }
@@ -159,17 +175,17 @@ mod tests {
     }
 
     #[test]
-    fn tick_labels_in_rad_per_s_and_kn() {
+    fn tick_labels_are_the_values() {
         let labels: Vec<String> = map().ticks().into_iter().map(|(_, l)| l).collect();
-        assert_eq!(labels, ["4", "17", "30", "50", "150"]);
-        // Eight speeds from 4 to 30 rad/s: every second one, to one decimal.
+        assert_eq!(labels, ["4", "17", "30", "50000", "150000"]);
+        // Eight columns: every second one.
         let m = Map {
-            speeds: crate::bha::sweep::linspace(4.0, 30.0, 8),
-            wobs: vec![50e3],
+            columns: axis("k", &["1", "2", "3", "4", "5", "6", "7", "8"]),
+            rows: axis("w", &["50000"]),
             values: vec![None; 8],
             ..map()
         };
         let labels: Vec<String> = m.ticks().into_iter().map(|(_, l)| l).collect();
-        assert_eq!(labels, ["4", "11.4", "18.9", "26.3", "50"]);
+        assert_eq!(labels, ["1", "3", "5", "7", "50000"]);
     }
 }

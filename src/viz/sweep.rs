@@ -1,12 +1,13 @@
-//! The stick-slip map in Rerun (`sweep --rerun`, `docs/viewer.md`): each map of
-//! [`super::map::Map`] as an image with its axes, beside the time series of one grid point.
+//! A study's maps in Rerun (`sweep --rerun`, `docs/viewer.md`): each map of
+//! [`super::map::Map`] (one metric over the first two keys) as an image with its axes, beside
+//! the time series of one grid point.
 //!
 //! Entity layout, per map `m` (static, in the image's pixel frame):
 //! - `sweep/{m}/image`: the map, [`super::map::CELL`] pixels per grid point;
-//! - `sweep/{m}/ticks`: tick labels, speeds (rad/s) below, WOBs (kN) to the left;
-//! - `sweep/{m}/axes`: the axis titles;
+//! - `sweep/{m}/ticks`: tick labels, the second key's values below, the first key's to the left;
+//! - `sweep/{m}/axes`: the axis titles (the keys) and the map's title;
 //! - `sweep/{m}/colorbar`: the colour scale right of the map, with its end values;
-//! - `sweep/point/...`: the chosen grid point's run, as `run --rerun` logs a BHA run.
+//! - `sweep/point/...`: the chosen grid point's run, as `run --rerun` logs its series.
 
 use rerun::blueprint::{Blueprint, BlueprintActivation, Horizontal, Spatial2DView, Vertical};
 
@@ -49,9 +50,9 @@ impl RerunSink {
             vec![
                 (
                     [w as f32 / 2.0, h as f32 + 1.4 * cell],
-                    "set top speed [rad/s]".to_owned(),
+                    m.columns.key.clone(),
                 ),
-                ([-1.5 * cell, -0.6 * cell], "applied WOB [kN]".to_owned()),
+                ([-1.5 * cell, -0.6 * cell], m.rows.key.clone()),
                 ([w as f32 / 2.0, -0.6 * cell], m.title.clone()),
             ],
         )?;

@@ -1,0 +1,452 @@
+//! `rackdrill sweep`: a design study of any scenario over any of its keys (`crate::study`,
+//! `docs/scale-out.md`): a grid (`--set KEY=MIN:MAX:N`, `--set KEY=A,B`) or a table of points
+//! (`--points FILE.csv`), on any model, each finished point written to the CSV as it
+//! completes, resumable, shardable. On a coupled-BHA scenario, `--speeds` and `--wobs` are the
+//! stick-slip map's spellings of `--set axial.applied_wob=...` and `--set drive.top_speed=...`.
+
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use serde_json::json;
+
+use crate::bha::params::ControlKind;
+use crate::bha::sweep::StickFree;
+use crate::error::Error;
+use crate::run::{FidelityChoice, ModelChoice, RunOptions};
+use crate::scenario::GearCoupling;
+use crate::study::{AxisSpec, Design, Shard, Sheet, SheetFile, Study, load_base};
+
+/// The stick-slip map's default grid on a coupled-BHA scenario given no keys (the seed's
+/// Figure 16 ranges, `docs/bha.md`): WOB in N, then set top speed in rad/s.
+const BHA_MAP: [(&str, &str); 2] = [
+    ("axial.applied_wob", "50000:150000:5"),
+    ("drive.top_speed", "4:30:14"),
+];
+
+/// `rackdrill sweep`: a design study over scenario keys.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct SweepArgs {
+    /// Scenario file (TOML): a rig scenario or a coupled-BHA scenario.
+    pub scenario: PathBuf,
+    /// A key and its values: `KEY=MIN:MAX:N` (N evenly spaced values) or `KEY=A,B,C`; KEY is
+    /// a dotted scenario key (`rig.engaged_motors`); integer keys stay integers. Repeat for a
+    /// grid: the first key outermost.
+    #[arg(long = "set", value_name = "KEY=SPEC")]
+    pub set: Vec<String>,
+    /// A table of points instead of a grid: a CSV with one dotted key per column and one
+    /// point per row (a design of experiments).
+    #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["set", "speeds", "wobs"])]
+    pub points: Option<PathBuf>,
+    /// BHA map: set top speeds in rad/s as `MIN:MAX:N`, `--set drive.top_speed=MIN:MAX:N`
+    /// [default with no key: 4:30:14].
+    #[arg(long)]
+    pub speeds: Option<String>,
+    /// BHA map: applied WOB in N as `MIN:MAX:N`, `--set axial.applied_wob=MIN:MAX:N`
+    /// [default with no key: 50000:150000:5].
+    #[arg(long)]
+    pub wobs: Option<String>,
+    /// Model of a rig scenario (a BHA scenario runs the coupled BHA model).
+    #[arg(long, value_enum, default_value = "analytical")]
+    pub model: ModelChoice,
+    /// Prototype fidelity.
+    #[arg(long, value_enum, default_value = "ideal")]
+    pub fidelity: FidelityChoice,
+    /// Pinion-rack coupling level (needs a `[gear]` table).
+    #[arg(long, value_enum)]
+    pub coupling: Option<GearCoupling>,
+    /// The metrics to keep, comma-separated, in that order [default: every metric of the run].
+    #[arg(long, value_name = "a,b,...", value_delimiter = ',')]
+    pub metrics: Option<Vec<String>>,
+    /// Output CSV file, one row per point, written as each point finishes.
+    #[arg(long, default_value = "sweep.csv")]
+    pub out: PathBuf,
+    /// Resume the study in this CSV: its finished points are kept, the others run (a torn
+    /// last line is dropped and redone); the rows go on being written to it.
+    #[arg(long, value_name = "FILE.csv")]
+    pub resume: Option<PathBuf>,
+    /// Simulated time per point (s), overriding the scenario's.
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Run only shard K of N (1 <= K <= N): the points whose index i has i mod N = K - 1.
+    /// Joining the N files: docs/scale-out.md.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// BHA scenario: the top-drive controller, replacing `drive.control` (stiff, pi,
+    /// impedance; docs/control.md); the scenario must hold the controller's table.
+    #[arg(long, value_name = "stiff|pi|impedance")]
+    pub control: Option<ControlKind>,
+    /// Run points whose estimated size passes the run-size guards (docs/scenario.md).
+    #[arg(long)]
+    pub allow_large: bool,
+    /// Print the study (keys, metric columns, every row, the summary) as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Each metric over the first two keys as an image, and the time series of one point.
+    #[command(flatten)]
+    pub rerun: SweepRerunArgs,
+}
+
+/// `sweep`'s Rerun flags.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct SweepRerunArgs {
+    #[command(flatten)]
+    pub sink: super::RerunArgs,
+    /// The point whose run `--rerun` logs, as the values of the first two keys `A,B` (the
+    /// nearest grid point) [default: the point with the largest value of the first metric].
+    #[arg(long, value_name = "A,B", requires = "rerun")]
+    pub rerun_point: Option<String>,
+}
+
+/// The study `args` describe: the scenario (with `--control`), the design, the run options.
+pub fn study(args: &SweepArgs) -> Result<Study, Error> {
+    let path = &args.scenario;
+    let mut base = load_base(path)?;
+    let bha = base.get("model").and_then(|m| m.as_str()) == Some("bha");
+    if let Some(c) = args.control {
+        if !bha {
+            return Err(Error::Usage(
+                "--control is the coupled BHA model's top-drive controller; on a rig scenario use --set".into(),
+            ));
+        }
+        let drive = base
+            .entry("drive")
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let Some(t) = drive.as_table_mut() {
+            t.insert("control".into(), toml::Value::String(c.name().into()));
+        }
+    }
+    let design = match &args.points {
+        Some(table) => Design::from_csv(&base, path, table)?,
+        None => Design::grid(&base, path, &axes(args, bha)?)?,
+    };
+    let opts = RunOptions {
+        model: args.model,
+        fidelity: args.fidelity,
+        coupling: args.coupling,
+        duration: args.duration,
+        allow_large: args.allow_large,
+    };
+    Study::new(path, base, design, opts, args.metrics.clone())
+}
+
+/// The grid's axes: `--wobs` and `--speeds` (WOB outer, as the stick-slip map), then every
+/// `--set`; on a BHA scenario given none of them, the map's default grid.
+fn axes(args: &SweepArgs, bha: bool) -> Result<Vec<(String, AxisSpec)>, Error> {
+    let mut axes = Vec::new();
+    // A BHA map given no --set takes the default range of the flag it is not given.
+    let map = bha && args.set.is_empty();
+    for ((key, default), (flag, given)) in BHA_MAP
+        .into_iter()
+        .zip([("wobs", &args.wobs), ("speeds", &args.speeds)])
+    {
+        if let Some(spec) = given.as_deref().or(map.then_some(default)) {
+            if !bha {
+                return Err(Error::Usage(format!(
+                    "--{flag} is the coupled BHA model's {key}; on a rig scenario use --set KEY=MIN:MAX:N"
+                )));
+            }
+            let spec = AxisSpec::parse(spec)
+                .map_err(|why| Error::Usage(format!("--{flag} {spec:?}: {why}")))?;
+            if let AxisSpec::Range { lo, .. } = spec
+                && lo <= 0.0
+            {
+                return Err(Error::Usage(format!(
+                    "--{flag} {spec:?}: MIN must be positive"
+                )));
+            }
+            axes.push((key.to_owned(), spec));
+        }
+    }
+    for s in &args.set {
+        let (key, spec) = s.split_once('=').ok_or_else(|| {
+            Error::Usage(format!("--set {s:?}: expected KEY=MIN:MAX:N or KEY=A,B,C"))
+        })?;
+        let spec = AxisSpec::parse(spec.trim())
+            .map_err(|why| Error::Usage(format!("--set {key}: {why}")))?;
+        axes.push((key.trim().to_owned(), spec));
+    }
+    Ok(axes)
+}
+
+/// Runs the study (or its `--shard`, or what `--resume` leaves of it) with a progress bar,
+/// writing each row as its point finishes; prints the summary or the JSON; returns the
+/// number of points of the study (or shard).
+pub fn run_sweep(args: &SweepArgs) -> Result<usize, Error> {
+    let study = study(args)?;
+    let out = match (&args.resume, args.out.as_os_str() == "sweep.csv") {
+        (Some(r), true) => r.clone(),
+        (Some(r), false) if *r == args.out => r.clone(),
+        (Some(r), false) => {
+            return Err(Error::Usage(format!(
+                "--resume {} writes to that file; --out {} names another",
+                r.display(),
+                args.out.display()
+            )));
+        }
+        (None, _) => args.out.clone(),
+    };
+    let mine: Vec<usize> = (0..study.design.points.len())
+        .filter(|&i| args.shard.is_none_or(|s| s.contains(i)))
+        .collect();
+    let (file, sheet) = SheetFile::open(&out, &study.design, args.resume.is_some())?;
+    let resumed = sheet.rows.len();
+    let todo: Vec<usize> = mine
+        .iter()
+        .copied()
+        .filter(|i| !sheet.rows.contains_key(i))
+        .collect();
+    // Opened before the study, so that an unreachable viewer fails at once.
+    let sink = super::open_sink(args.rerun.sink.rerun.as_ref())?;
+    let what = args
+        .shard
+        .map_or_else(|| "sweep".to_owned(), |s| format!("sweep {s}"));
+    let bar = super::progress(todo.len() as u64, &what);
+    // The sheet, its file and the first write error (after which nothing more is written;
+    // the study still ends, and the error is reported).
+    let state = Mutex::new((sheet, file, Ok(())));
+    study.run(&todo, |row| {
+        let mut guard = state.lock().unwrap_or_else(|p| p.into_inner());
+        let (sheet, file, written) = &mut *guard;
+        sheet.add(row);
+        if written.is_ok() {
+            *written = file.write_row(sheet, &study.design, row.point);
+        }
+        bar.inc(1);
+    });
+    bar.finish();
+    let (sheet, mut file, written): (Sheet, SheetFile, Result<(), Error>) =
+        state.into_inner().unwrap_or_else(|p| p.into_inner());
+    written?;
+    file.rewrite(&sheet, &study.design)?;
+    println!("{}", summary(&study, &sheet, resumed, &out, args.json));
+    if let Some(sink) = sink {
+        observe(args, sink, &study, &sheet)?;
+    }
+    Ok(mine.len())
+}
+
+/// The study's summary: points, those read back by `--resume`, failures and the file; on a
+/// BHA scenario also the controller and the stick-slip-free share of the points
+/// (`StickFree`). With `json`, one JSON object with every row as well.
+fn summary(
+    study: &Study,
+    sheet: &Sheet,
+    resumed: usize,
+    out: &std::path::Path,
+    json: bool,
+) -> String {
+    let stick = study.is_bha().then(|| {
+        let errors: Vec<bool> = sheet.rows.values().map(|r| r.error.is_some()).collect();
+        let free = StickFree::count(
+            sheet
+                .column("stick_fraction")
+                .into_iter()
+                .zip(errors)
+                .map(|((_, v), failed)| (v, failed)),
+        );
+        (bha_control(study), free)
+    });
+    let model = if study.is_bha() {
+        "bha".to_owned()
+    } else {
+        format!("{:?}", study.opts.model).to_lowercase()
+    };
+    if json {
+        let mut doc = json!({
+            "scenario": study.scenario.display().to_string(),
+            "model": model,
+            "keys": study.design.keys,
+            "metrics": sheet.metrics.iter().map(|(n, u)| json!({"name": n, "unit": u})).collect::<Vec<_>>(),
+            "points": sheet.rows.len(),
+            "resumed_points": resumed,
+            "failed_points": sheet.failed(),
+            "out": out.display().to_string(),
+            "rows": sheet.rows_json(&study.design),
+        });
+        if let Some((control, free)) = &stick {
+            doc["control"] = json!(control);
+            doc["stick_free_points"] = json!(free.free);
+            doc["stick_free_share"] = json!(free.share());
+        }
+        return doc.to_string();
+    }
+    let head = format!(
+        "{} points ({resumed} resumed), {} failed: {}",
+        sheet.rows.len(),
+        sheet.failed(),
+        out.display()
+    );
+    match stick {
+        Some((control, free)) => {
+            let share = free
+                .share()
+                .map_or_else(|| "-".to_owned(), |s| format!("{s:.4}"));
+            format!(
+                "{head}\ncontrol = {control}: stick-slip-free share {share} ({} of {} points with stick fraction 0, {} failed)",
+                free.free, free.points, free.failed
+            )
+        }
+        None => head,
+    }
+}
+
+/// The controller of a BHA study (`drive.control` of its base scenario, `stiff` when unset;
+/// `varies` when the design sets it).
+fn bha_control(study: &Study) -> String {
+    if study.design.keys.iter().any(|k| k == "drive.control") {
+        return "varies".to_owned();
+    }
+    crate::study::design::lookup(study.base(), "drive.control")
+        .and_then(|c| c.as_str())
+        .unwrap_or("stiff")
+        .to_owned()
+}
+
+/// `A,B` of `--rerun-point`: the values of the first two keys.
+fn parse_point(s: &str, keys: usize) -> Result<Vec<f64>, Error> {
+    let bad = || {
+        Error::Usage(format!(
+            "--rerun-point {s:?}: expected the values of the first {keys} keys, comma-separated"
+        ))
+    };
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect::<Option<Vec<_>>>()
+        .ok_or_else(bad)?;
+    if v.len() != keys {
+        return Err(bad());
+    }
+    Ok(v)
+}
+
+/// Logs the maps (each metric over the first two keys of a grid, the other keys at their first
+/// value) and one point's run to the Rerun sink (`crate::viz::map`): the grid point nearest
+/// `--rerun-point` (distance in grid steps), or the one with the largest value of the first
+/// metric. A sharded or resumed study draws the cells it has; a table of points has no maps.
+fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) -> Result<(), Error> {
+    use crate::study::design::format_value;
+    use crate::viz::map::{Map, MapAxis};
+    let design = &study.design;
+    let grid = design.axes.as_ref();
+    // The cells of the map: the points whose keys after the first two are at their first value.
+    let cells: Vec<usize> = match grid {
+        Some(axes) => {
+            let inner: usize = axes.iter().skip(2).map(|a| a.values.len()).product();
+            let n = axes
+                .iter()
+                .take(2)
+                .map(|a| a.values.len())
+                .product::<usize>();
+            (0..n).map(|c| c * inner).collect()
+        }
+        None => Vec::new(),
+    };
+    let maps: Vec<Map> = match grid {
+        Some(axes) => {
+            let axis = |k: usize| MapAxis {
+                key: axes.get(k).map_or_else(String::new, |a| a.key.clone()),
+                labels: axes.get(k).map_or_else(
+                    || vec![String::new()],
+                    |a| a.values.iter().map(format_value).collect(),
+                ),
+            };
+            let (rows, columns) = if axes.len() >= 2 {
+                (axis(0), axis(1))
+            } else {
+                (
+                    MapAxis {
+                        key: String::new(),
+                        labels: vec![String::new()],
+                    },
+                    axis(0),
+                )
+            };
+            sheet
+                .metrics
+                .iter()
+                .map(|(name, unit)| {
+                    let col = sheet.column(name);
+                    let at = |i: usize| col.iter().find(|(j, _)| *j == i).and_then(|(_, v)| *v);
+                    Map {
+                        name: name.clone(),
+                        title: format!("{name} [{unit}]"),
+                        columns: columns.clone(),
+                        rows: rows.clone(),
+                        values: cells.iter().map(|&i| at(i)).collect(),
+                    }
+                })
+                .collect()
+        }
+        None => Vec::new(),
+    };
+    let numeric = |i: usize| -> Vec<f64> {
+        design.points[i]
+            .iter()
+            .take(2)
+            .map(|v| {
+                v.as_float()
+                    .or(v.as_integer().map(|x| x as f64))
+                    .unwrap_or(0.0)
+            })
+            .collect()
+    };
+    let chosen = match &args.rerun.rerun_point {
+        Some(p) => {
+            let want = parse_point(p, design.keys.len().min(2))?;
+            let span = |k: usize| {
+                let vals: Vec<f64> = cells.iter().map(|&i| numeric(i)[k]).collect();
+                let (lo, hi) = vals
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                        (a.min(*v), b.max(*v))
+                    });
+                ((hi - lo) / vals.len() as f64).max(f64::MIN_POSITIVE)
+            };
+            let d = |i: usize| {
+                numeric(i)
+                    .iter()
+                    .zip(&want)
+                    .enumerate()
+                    .map(|(k, (v, w))| ((v - w) / span(k)).powi(2))
+                    .sum::<f64>()
+            };
+            sheet
+                .rows
+                .keys()
+                .copied()
+                .min_by(|a, b| d(*a).total_cmp(&d(*b)))
+        }
+        None => {
+            let first = sheet.metrics.first().map(|(n, _)| n.as_str()).unwrap_or("");
+            sheet
+                .column(first)
+                .into_iter()
+                .max_by(|a, b| a.1.unwrap_or(f64::MIN).total_cmp(&b.1.unwrap_or(f64::MIN)))
+                .map(|(i, _)| i)
+        }
+    };
+    let runs = match chosen {
+        Some(i) => study.run_file(i)?.runs.outputs().to_vec(),
+        None => Vec::new(),
+    };
+    super::log_runs(
+        Some(&sink),
+        "sweep/point/",
+        None,
+        &runs,
+        args.rerun.sink.rerun_rate,
+    )?;
+    #[cfg(feature = "viz")]
+    {
+        for m in &maps {
+            sink.log_map(m).map_err(super::viz_err)?;
+        }
+        let tabs = crate::viz::layout::run_tabs(&super::channel_specs(&runs));
+        sink.send_sweep_blueprint(&maps, &tabs)
+            .map_err(super::viz_err)?;
+    }
+    #[cfg(not(feature = "viz"))]
+    let _ = maps;
+    super::finish_sink(Some(sink), args.rerun.sink.rerun.as_ref())
+}
