@@ -168,6 +168,8 @@ fn a_failing_point_is_a_row_and_the_study_goes_on() {
 
 #[test]
 fn bad_study_input_exits_2_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let unused = dir.path().join("unused.csv");
     for (args, why) in [
         (
             vec!["--set", "rig.engaged_motors=4:8:4"],
@@ -192,5 +194,52 @@ fn bad_study_input_exits_2_naming_the_key() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(why), "{args:?}: {err}");
+    }
+    assert!(!unused.exists());
+}
+
+/// A table of points (`--points`) runs each row as the grid runs the same values.
+#[test]
+fn a_table_of_points_gives_the_grid_rows_of_the_same_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = dir.path().join("doe.csv");
+    std::fs::write(
+        &table,
+        "operation.hoisting_speed,rig.engaged_motors\n0.4,8\n0.2,4\n",
+    )
+    .unwrap();
+    let run = |design: &[&str], out: &str| {
+        let out = dir.path().join(out);
+        let mut args = vec![
+            "sweep",
+            "assets/scenarios/tripping_out.toml",
+            "--duration",
+            "4",
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(design);
+        rackdrill_json(&args)
+    };
+    let doe = run(&["--points", table.to_str().unwrap()], "doe_out.csv");
+    let grid = run(
+        &[
+            "--set",
+            "rig.engaged_motors=4,8",
+            "--set",
+            "operation.hoisting_speed=0.2,0.4",
+        ],
+        "grid_out.csv",
+    );
+    let (doe, grid) = (doe["rows"].as_array().unwrap(), grid["rows"].as_array().unwrap());
+    assert_eq!(doe.len(), 2);
+    assert!(doe[0]["rig.engaged_motors"].is_i64());
+    for (d, g) in [(&doe[0], &grid[3]), (&doe[1], &grid[0])] {
+        for (name, v) in g.as_object().unwrap() {
+            if name != "point" {
+                assert_eq!(&d[name], v, "{name}");
+            }
+        }
     }
 }

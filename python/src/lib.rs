@@ -10,12 +10,12 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 use pythonize::pythonize;
-use rackdrill::bha::sweep::{COLUMNS, Shard, axis};
 use rackdrill::error::Error;
 use rackdrill::results::Record;
-use rackdrill::run::{FidelityChoice, ModelChoice, RunOptions, Runs, SweepGrid};
+use rackdrill::run::{FidelityChoice, ModelChoice, RunOptions, Runs};
+use rackdrill::study::{AxisSpec, Design, Study, load_base};
 use rackdrill::scenario::GearCoupling;
 use rackdrill::well::report::{WellSource, from_files, to_json};
 use rackdrill::well::survey::DepthUnit;
@@ -207,61 +207,143 @@ fn torque_drag<'py>(
     Ok(out)
 }
 
-/// The stick-slip map of `rackdrill sweep SCENARIO --speeds MIN:MAX:N --wobs MIN:MAX:N`
-/// (`speeds` and `wobs` as `(min, max, n)`; `shard` as `"K/N"`; `control` as `sweep --control`):
-/// one array per CSV column (NaN where the CSV cell is empty), `error` (None or the diagnostic
-/// of a run that stopped) and `units`.
+/// The study of `rackdrill sweep SCENARIO --set KEY=SPEC ...` (or `--points FILE`): its
+/// design (`rackdrill::study::Design`) from `set`, pairs `(key, spec)` with the CLI's
+/// `MIN:MAX:N` or `A,B,C` specs, or from the CSV `points`.
+fn study_of(
+    py: Python<'_>,
+    scenario_path: &std::path::Path,
+    set: &[(String, String)],
+    points: Option<&std::path::Path>,
+    opts: RunOptions,
+    metrics: Option<Vec<String>>,
+) -> PyResult<Study> {
+    let err = |e: Error| py_err(py, &e);
+    let base = load_base(scenario_path).map_err(err)?;
+    let design = match points {
+        Some(table) => Design::from_csv(&base, scenario_path, table).map_err(err)?,
+        None => {
+            let axes = set
+                .iter()
+                .map(|(key, spec)| {
+                    AxisSpec::parse(spec)
+                        .map(|a| (key.clone(), a))
+                        .map_err(|why| arg_err(py, "grid", format!("{key}: {why}")))
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            Design::grid(&base, scenario_path, &axes).map_err(err)?
+        }
+    };
+    Study::new(scenario_path, base, design, opts, metrics).map_err(err)
+}
+
+/// The keys and the points of a study (`rackdrill.sweep`'s first step): `(keys, points)`,
+/// `points[i]` the values of the keys at point `i` (int, float, str or bool).
 #[pyfunction]
-#[pyo3(signature = (scenario_path, speeds, wobs, *, duration = None, shard = None, control = None))]
-fn sweep<'py>(
+#[pyo3(signature = (scenario_path, set, points = None))]
+fn study_design<'py>(
     py: Python<'py>,
     scenario_path: PathBuf,
-    speeds: (f64, f64, usize),
-    wobs: (f64, f64, usize),
+    set: Vec<(String, String)>,
+    points: Option<PathBuf>,
+) -> PyResult<(Vec<String>, Bound<'py, PyAny>)> {
+    let study = study_of(py, &scenario_path, &set, points.as_deref(), RunOptions::default(), None)?;
+    let values = pythonize(py, &study.design.points)?;
+    Ok((study.design.keys, values))
+}
+
+/// Runs the points `indices` of the study and returns one dict per point, in `indices`'
+/// order: `{"point": i, "metrics": {NAME: value or None}, "units": {NAME: unit}, "error": None
+/// or the diagnostic}`, the row of `rackdrill sweep`'s CSV. `threads` sizes the pool the
+/// points run on (`None`: all cores; a Dask worker passes 1 so that workers do not
+/// oversubscribe the cores); `progress(done, total)` is called as each point finishes.
+#[pyfunction]
+#[pyo3(signature = (scenario_path, set, indices, *, points = None, model = "analytical", fidelity = "ideal", coupling = None, duration = None, metrics = None, allow_large = false, threads = None, progress = None))]
+#[allow(clippy::too_many_arguments)] // the CLI's options, one keyword each
+fn run_study<'py>(
+    py: Python<'py>,
+    scenario_path: PathBuf,
+    set: Vec<(String, String)>,
+    indices: Vec<usize>,
+    points: Option<PathBuf>,
+    model: &str,
+    fidelity: &str,
+    coupling: Option<&str>,
     duration: Option<f64>,
-    shard: Option<&str>,
-    control: Option<&str>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let axis_of = |key: &str, (lo, hi, n): (f64, f64, usize)| {
-        axis(lo, hi, n).map_err(|why| arg_err(py, key, format!("({lo}, {hi}, {n}): {why}")))
-    };
-    let spec = SweepGrid {
-        speeds: axis_of("speeds", speeds)?,
-        wobs: axis_of("wobs", wobs)?,
+    metrics: Option<Vec<String>>,
+    allow_large: bool,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyList>> {
+    let opts = RunOptions {
+        model: choice::<ModelChoice>(py, "model", model)?,
+        fidelity: choice::<FidelityChoice>(py, "fidelity", fidelity)?,
+        coupling: coupling
+            .map(|c| choice::<GearCoupling>(py, "coupling", c))
+            .transpose()?,
         duration,
-        shard: shard
-            .map(|s| s.parse::<Shard>().map_err(|why| arg_err(py, "shard", why)))
-            .transpose()?,
-        control: control
-            .map(|s| s.parse().map_err(|why| arg_err(py, "control", why)))
-            .transpose()?,
+        allow_large,
     };
-    let points = py
-        .detach(|| rackdrill::run::sweep_file(&scenario_path, &spec, || {}))
-        .map_err(|e| py_err(py, &e))?;
-    let rows: Vec<[Option<f64>; 9]> = points.iter().map(|p| p.values()).collect();
-    let out = PyDict::new(py);
-    let units = PyDict::new(py);
-    for (k, (name, unit)) in COLUMNS.iter().enumerate() {
-        let col: Vec<f64> = rows.iter().map(|r| r[k].unwrap_or(f64::NAN)).collect();
-        out.set_item(*name, PyArray1::from_vec(py, col))?;
-        units.set_item(*name, *unit)?;
+    let study = study_of(py, &scenario_path, &set, points.as_deref(), opts, metrics)?;
+    let n = study.design.points.len();
+    if let Some(i) = indices.iter().find(|&&i| i >= n) {
+        return Err(arg_err(py, "indices", format!("{i} is not a point of the {n}")));
     }
-    let errors: Vec<Option<&str>> = points
-        .iter()
-        .map(|p| p.outcome.as_ref().err().map(String::as_str))
-        .collect();
-    out.set_item("error", errors)?;
-    out.set_item("units", units)?;
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = threads {
+        pool = pool.num_threads(t.max(1));
+    }
+    let pool = pool
+        .build()
+        .map_err(|e| arg_err(py, "threads", e.to_string()))?;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let total = indices.len();
+    let rows = py.detach(|| {
+        pool.install(|| {
+            study.run(&indices, |_| {
+                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if let Some(cb) = &progress {
+                    // A failing callback does not stop the study; Python prints its error.
+                    Python::attach(|py| {
+                        if let Err(e) = cb.call1(py, (k, total)) {
+                            e.print(py);
+                        }
+                    });
+                }
+            })
+        })
+    });
+    let out = PyList::empty(py);
+    for row in rows {
+        let d = PyDict::new(py);
+        d.set_item("point", row.point)?;
+        let metrics = PyDict::new(py);
+        let units = PyDict::new(py);
+        match &row.outcome {
+            Ok(cells) => {
+                for c in cells {
+                    metrics.set_item(&c.name, c.value)?;
+                    units.set_item(&c.name, &c.unit)?;
+                }
+                d.set_item("error", py.None())?;
+            }
+            Err(e) => d.set_item("error", e)?,
+        }
+        d.set_item("metrics", metrics)?;
+        d.set_item("units", units)?;
+        out.append(d)?;
+    }
     Ok(out)
 }
 
-/// `rackdrill._rackdrill`: run, validate, torque_drag, sweep.
+/// `rackdrill._rackdrill`: run, validate, torque_drag, and a study's design and points
+/// (`rackdrill.sweep` in `rackdrill/__init__.py` runs them locally or on Dask).
 #[pymodule]
 fn _rackdrill(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(validate, m)?)?;
     m.add_function(wrap_pyfunction!(torque_drag, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(study_design, m)?)?;
+    m.add_function(wrap_pyfunction!(run_study, m)?)?;
     Ok(())
 }

@@ -171,16 +171,56 @@ def test_sweep_returns_the_cli_map(tmp_path, shard):
         args += ["--shard", shard]
     cli(*args)
     header, rows = read_csv(tmp_path / "map.csv")
-    got = rackdrill.sweep(path, (6, 24, 2), (60000, 140000, 2), duration=21.0, shard=shard)
-    units = got.pop("units")
-    errors = got.pop("error")
-    assert header == [f"{n} [{u}]" for n, u in units.items()] + ["error"]
-    # Shard 1/3 of the 4 points: grid indices 0 and 3.
-    assert len(rows) == len(errors) == (2 if shard else 4)
+    # --wobs and --speeds are the spellings of these two keys, WOB outermost.
+    grid = {"axial.applied_wob": (60000, 140000, 2), "drive.top_speed": (6, 24, 2)}
+    got = rackdrill.sweep(path, grid, duration=21.0, shard=shard)
+    assert got["keys"] == list(grid)
+    assert header == (["point", *grid] + [f"{n} [{u}]" for n, u in got["units"].items()]
+                      + ["error"])
+    # Shard 1/3 of the 4 points: points 0 and 3.
+    assert len(rows) == len(got["rows"]) == (2 if shard else 4)
+    columns = got["columns"]
     for i, row in enumerate(rows):
-        for j, name in enumerate(got):
-            close(got[name][i], float(row[j]) if row[j] else math.nan, f"{name}[{i}]")
-        assert (errors[i] is None) == (row[-1] == ""), i
+        for j, name in enumerate(header[:-1]):
+            name = name.split(" [")[0]
+            close(columns[name][i], float(row[j]) if row[j] else math.nan, f"{name}[{i}]")
+        assert (columns["error"][i] is None) == (row[-1] == ""), i
+
+
+@pytest.fixture(scope="module")
+def dask_client():
+    """A LocalCluster of 2 worker processes of one thread each (docs/python.md, "Dask").
+    CI sets RACKDRILL_REQUIRE_DASK so that a missing Dask fails instead of skipping."""
+    if os.environ.get("RACKDRILL_REQUIRE_DASK"):
+        import dask.distributed as distributed
+    else:
+        distributed = pytest.importorskip("dask.distributed")
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
+    client = distributed.Client(cluster)
+    yield client
+    client.close()
+    cluster.close()
+
+
+def test_sweep_on_a_local_dask_cluster_gives_the_local_rows(dask_client, tmp_path):
+    """Every point is an independent, deterministic run: the rows do not depend on which
+    process ran them, so the Dask study's rows equal the local study's exactly."""
+    path = SCENARIOS / "tripping_out.toml"
+    grid = {"rig.engaged_motors": (4, 8, 3), "operation.hoisting_speed": [0.3, 0.5]}
+    local = rackdrill.sweep(path, grid, duration=6.0)
+    seen = []
+    on_dask = rackdrill.sweep(path, grid, dask_client, duration=6.0, chunk=2,
+                              progress=lambda done, total: seen.append((done, total)))
+    assert len(local["rows"]) == 6 and all(r["error"] is None for r in local["rows"])
+    assert on_dask["rows"] == local["rows"]
+    assert [r["rig.engaged_motors"] for r in on_dask["rows"]] == [4, 4, 6, 6, 8, 8]
+    assert seen == [(1, 3), (2, 3), (3, 3)]
+    # The CLI's rows for the same study.
+    out = cli_json("sweep", path, "--set", "rig.engaged_motors=4:8:3",
+                   "--set", "operation.hoisting_speed=0.3,0.5", "--duration", "6",
+                   "--out", tmp_path / "cli.csv")
+    same(on_dask["rows"], out["rows"])
 
 
 # --- errors ----------------------------------------------------------------------------------
@@ -238,8 +278,12 @@ def test_missing_file_and_bad_arguments_raise_input_error(tmp_path):
         rackdrill.validate(case="nope")
     assert "derrick" in str(e.value)
     with pytest.raises(rackdrill.InputError) as e:
-        rackdrill.sweep(SCENARIOS / "vertical_stick_slip.toml", (6, 4, 2), (1e5, 1e5, 1))
-    assert e.value.key == "speeds"
+        rackdrill.sweep(SCENARIOS / "vertical_stick_slip.toml", {"drive.top_speed": (6, 4, 2)})
+    assert e.value.key == "grid" and "below MIN" in e.value.reason
     with pytest.raises(rackdrill.InputError) as e:
-        rackdrill.sweep(SCENARIOS / "horizontal_stick_slip.toml", (6, 6, 1), (1e5, 1e5, 1))
+        rackdrill.sweep(SCENARIOS / "horizontal_stick_slip.toml",
+                        {"axial.applied_wob": (1e5, 1e5, 1)})
     assert e.value.key == "well"
+    with pytest.raises(rackdrill.InputError) as e:
+        rackdrill.sweep(SCENARIOS / "tripping_out.toml", {"rig.engaged_motors": (4, 8, 4)})
+    assert e.value.key == "rig.engaged_motors" and "whole" in e.value.reason

@@ -63,12 +63,13 @@ pub fn main() -> i32 {
 /// Result of a command: its exit code on success.
 pub type CmdResult = Result<i32, Error>;
 
-/// A progress bar on stderr (hidden when stderr is not a terminal).
+/// A progress bar on stderr (hidden when stderr is not a terminal): items done of all, the time
+/// so far and indicatif's estimate of the time left (its rate over the recent items).
 pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
-            "{prefix} [{bar:30}] {pos}/{len} {msg} ({elapsed})",
+            "{prefix} [{bar:30}] {pos}/{len} {msg} ({elapsed}, about {eta} left)",
         )
         .expect("valid template")
         .progress_chars("=> "),

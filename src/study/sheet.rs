@@ -222,12 +222,19 @@ impl SheetFile {
     }
 
     /// Replaces the file with the whole sheet in point order: written beside it and renamed
-    /// over it, so that a kill leaves either the old file or the new one.
+    /// over it, so that a kill leaves either the old file or the new one. A path that is not a
+    /// regular file (`/dev/stdout`, a pipe) is written in place: a rename would replace it.
     pub fn rewrite(&mut self, sheet: &Sheet, design: &Design) -> Result<(), Error> {
         let io = |source| Error::Output {
             path: self.path.clone(),
             source,
         };
+        if std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file()) {
+            std::fs::write(&self.path, sheet.to_csv(design)).map_err(io)?;
+            self.file = None;
+            self.written = Some(sheet.metrics.clone());
+            return Ok(());
+        }
         let mut tmp = self.path.clone().into_os_string();
         tmp.push(".part");
         let tmp = PathBuf::from(tmp);
