@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Renders the default view of each shipped recording into docs/img/ (docs/viewer.md): the
 # validate cases one recording each, the load reversal run, the torque-and-drag example and
-# the rig comparison and a stick-slip map, each opened in the pinned viewer (rerun 0.36.3) under a virtual display
+# the rig comparison, a stick-slip map and a rig design study, each opened in the pinned viewer (rerun 0.36.3) under a virtual display
 # and saved as a screenshot. Needs `rerun` on PATH (pip install rerun-sdk==0.36.3), Xvfb and
 # a Vulkan driver (Debian: xvfb mesa-vulkan-drivers, lavapipe renders on the CPU) and
 # Python's Pillow (the viewer renders at twice the window size; the PNGs are halved and
@@ -72,3 +72,8 @@ shot urdf_three_pinions
 "$bin" sweep assets/scenarios/vertical_stick_slip.toml --speeds 4:30:8 --wobs 50000:150000:4 \
   --duration 30 --out "$work/map.csv" --rerun "save=$work/sweep.rrd" >/dev/null
 shot sweep
+# A rig design study: two keys of the tripping scenario on the analytical model (docs/scale-out.md).
+"$bin" sweep assets/scenarios/tripping_out.toml --set rig.engaged_motors=4:8:3 \
+  --set operation.hoisting_speed=0.2:0.6:5 --duration 20 --out "$work/rig.csv" \
+  --rerun "save=$work/sweep_rig.rrd" >/dev/null
+shot sweep_rig

@@ -190,6 +190,16 @@ pub fn run_sweep(args: &SweepArgs) -> Result<usize, Error> {
         .collect();
     let (file, sheet) = SheetFile::open(&out, &study.design, args.resume.is_some())?;
     let resumed = sheet.rows.len();
+    if let Some(wanted) = &study.metrics
+        && !sheet.metrics.is_empty()
+        && sheet.metrics.iter().map(|(n, _)| n).ne(wanted.iter())
+    {
+        return Err(Error::Usage(format!(
+            "--resume {}: its metric columns are not --metrics {}",
+            out.display(),
+            wanted.join(",")
+        )));
+    }
     let todo: Vec<usize> = mine
         .iter()
         .copied()
@@ -302,6 +312,24 @@ fn bha_control(study: &Study) -> String {
         .to_owned()
 }
 
+/// A grid value as a map's tick label: a number to 4 significant digits (`116666.66...` is
+/// `116667`, `11.428...` is `11.43`; the CSV keeps every digit), anything else as the CSV
+/// writes it.
+fn tick_label(v: &toml::Value) -> String {
+    match v.as_float() {
+        Some(x) if x != 0.0 && x.is_finite() => {
+            let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+            let s = format!("{x:.digits$}");
+            if s.contains('.') {
+                s.trim_end_matches('0').trim_end_matches('.').to_owned()
+            } else {
+                s
+            }
+        }
+        _ => crate::study::design::format_value(v),
+    }
+}
+
 /// `A,B` of `--rerun-point`: the values of the first two keys.
 fn parse_point(s: &str, keys: usize) -> Result<Vec<f64>, Error> {
     let bad = || {
@@ -325,7 +353,6 @@ fn parse_point(s: &str, keys: usize) -> Result<Vec<f64>, Error> {
 /// `--rerun-point` (distance in grid steps), or the one with the largest value of the first
 /// metric. A sharded or resumed study draws the cells it has; a table of points has no maps.
 fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) -> Result<(), Error> {
-    use crate::study::design::format_value;
     use crate::viz::map::{Map, MapAxis};
     let design = &study.design;
     let grid = design.axes.as_ref();
@@ -348,7 +375,7 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
                 key: axes.get(k).map_or_else(String::new, |a| a.key.clone()),
                 labels: axes.get(k).map_or_else(
                     || vec![String::new()],
-                    |a| a.values.iter().map(format_value).collect(),
+                    |a| a.values.iter().map(tick_label).collect(),
                 ),
             };
             let (rows, columns) = if axes.len() >= 2 {
@@ -449,4 +476,25 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
     #[cfg(not(feature = "viz"))]
     let _ = maps;
     super::finish_sink(Some(sink), args.rerun.sink.rerun.as_ref())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+    use toml::Value;
+
+    #[test]
+    fn tick_labels_have_four_significant_digits() {
+        for (v, want) in [
+            (Value::Float(116_666.666_666_666_67), "116667"),
+            (Value::Float(11.428_571_428_571_429), "11.43"),
+            (Value::Float(0.2), "0.2"),
+            (Value::Float(50_000.0), "50000"),
+            (Value::Float(0.000_123_456), "0.0001235"),
+            (Value::Integer(6), "6"),
+            (Value::String("pi".into()), "pi"),
+        ] {
+            assert_eq!(tick_label(&v), want);
+        }
+    }
 }

@@ -59,14 +59,26 @@ pub fn sequential_rgb(x: f64) -> [u8; 3] {
 }
 
 impl Map {
-    /// The colour scale: `(0, max)` over the values present, `(0, 1)` when none is positive.
+    /// The colour scale: `(min, max)` over the values present, so that a metric that varies
+    /// by a small share of its size (a hook load of about 1 MN moving by 1 %) still spans the
+    /// colours; `(min, min + 1)`, one colour, when the values differ by rounding only (a spread
+    /// below 1e-9 of their size: the same frequency computed at each point), `(0, 1)` when
+    /// there is none.
     pub fn range(&self) -> (f64, f64) {
-        let hi = self
+        let (lo, hi) = self
             .values
             .iter()
             .flatten()
-            .fold(0.0, |m: f64, v| m.max(*v));
-        (0.0, if hi > 0.0 { hi } else { 1.0 })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+        if !lo.is_finite() {
+            (0.0, 1.0)
+        } else if hi - lo > 1e-9 * hi.abs().max(lo.abs()) {
+            (lo, hi)
+        } else {
+            (lo, lo + 1.0)
+        }
     }
 
     /// Image width and height (pixels).
@@ -160,6 +172,16 @@ mod tests {
     fn image_orientation() {
         let m = map();
         assert_eq!(m.range(), (0.0, 1.0));
+        let level = Map {
+            values: vec![Some(2.0), Some(3.0), None, Some(2.5), Some(2.0), Some(2.0)],
+            ..map()
+        };
+        assert_eq!(level.range(), (2.0, 3.0));
+        let flat = Map {
+            values: vec![Some(7.0), Some(7.0 + 1e-14), None, None, None, None],
+            ..map()
+        };
+        assert_eq!(flat.range(), (7.0, 8.0));
         let (w, h) = m.size();
         assert_eq!((w, h), (3 * CELL, 2 * CELL));
         let px = m.rgb();

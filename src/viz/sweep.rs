@@ -9,7 +9,7 @@
 //! - `sweep/{m}/colorbar`: the colour scale right of the map, with its end values;
 //! - `sweep/point/...`: the chosen grid point's run, as `run --rerun` logs its series.
 
-use rerun::blueprint::{Blueprint, BlueprintActivation, Horizontal, Spatial2DView, Vertical};
+use rerun::blueprint::{Blueprint, BlueprintActivation, Grid, Horizontal, Spatial2DView, Vertical};
 
 use super::error::{VizError, log_err};
 use super::layout::Tab;
@@ -52,8 +52,10 @@ impl RerunSink {
                     [w as f32 / 2.0, h as f32 + 1.4 * cell],
                     m.columns.key.clone(),
                 ),
+                // The first key above its ticks, the title a line above it: a long key name
+                // reaches over the map's left edge without covering the title.
                 ([-1.5 * cell, -0.6 * cell], m.rows.key.clone()),
-                ([w as f32 / 2.0, -0.6 * cell], m.title.clone()),
+                ([w as f32 / 2.0, -1.5 * cell], m.title.clone()),
             ],
         )?;
         // The colour bar: top row the largest value.
@@ -87,21 +89,24 @@ impl RerunSink {
         )
     }
 
-    /// Sends the sweep layout: the maps stacked on the left, the chosen grid point's run
-    /// (`tabs` of its channels under `sweep/point/`) on the right.
+    /// Sends the sweep layout: the maps on the left (stacked when there are at most three, else
+    /// in a grid of two columns, so that a study of seven metrics keeps its maps readable), the
+    /// chosen grid point's run (`tabs` of its channels under `sweep/point/`) on the right.
     pub fn send_sweep_blueprint(&self, maps: &[Map], tabs: &[Tab]) -> Result<(), VizError> {
         let views = maps.iter().map(|m| {
             Spatial2DView::new(m.title.clone())
                 .with_origin(format!("sweep/{}", m.name))
                 .into()
         });
-        // A BHA run: no rig, so no eye.
+        let left = if maps.len() <= 3 {
+            Vertical::new(views).into()
+        } else {
+            Grid::new(views).with_grid_columns(2).into()
+        };
+        // The point's series only: no rig, so no eye.
         let point = super::sink::run_container("sweep/point/", tabs, None, &mut Vec::new());
         with_panels(
-            Blueprint::new(
-                Horizontal::new([Vertical::new(views).into(), point])
-                    .with_column_shares([1.2, 1.0]),
-            ),
+            Blueprint::new(Horizontal::new([left, point]).with_column_shares([1.2, 1.0])),
             TIMELINE,
         )
         .send(self.stream(), BlueprintActivation::default())
