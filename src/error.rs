@@ -31,13 +31,17 @@ pub enum Error {
     /// The virtual prototype could not be built (exit code 2) or went unstable (exit code 1).
     #[error(transparent)]
     Prototype(#[from] crate::prototype::PrototypeError),
+    /// A run whose estimated memory, steps or work passes the run-size bounds, refused before
+    /// it starts (exit code 2; `docs/scenario.md`, "Run-size guards").
+    #[error(transparent)]
+    TooLarge(#[from] crate::budget::Overrun),
 }
 
 impl Error {
     /// Process exit code: 2 for bad input, 1 for failures while running.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::Input(_) | Error::Well(_) | Error::Usage(_) => 2,
+            Error::Input(_) | Error::Well(_) | Error::Usage(_) | Error::TooLarge(_) => 2,
             Error::Integration(_) | Error::Output { .. } => 1,
             Error::Bha(e) => match e {
                 crate::bha::BhaError::Simulation(_) => 1,
@@ -157,6 +161,11 @@ impl Error {
                 file: None,
                 key: Some(format!("gear.{field}")),
                 reason: reason.clone(),
+            },
+            Error::TooLarge(o) => Detail {
+                file: o.file.clone(),
+                key: Some(o.key.clone()),
+                reason: o.reason.clone(),
             },
             Error::Integration(_)
             | Error::Bha(BhaError::Simulation(_))

@@ -232,7 +232,10 @@ fn a_table_of_points_gives_the_grid_rows_of_the_same_values() {
         ],
         "grid_out.csv",
     );
-    let (doe, grid) = (doe["rows"].as_array().unwrap(), grid["rows"].as_array().unwrap());
+    let (doe, grid) = (
+        doe["rows"].as_array().unwrap(),
+        grid["rows"].as_array().unwrap(),
+    );
     assert_eq!(doe.len(), 2);
     assert!(doe[0]["rig.engaged_motors"].is_i64());
     for (d, g) in [(&doe[0], &grid[3]), (&doe[1], &grid[0])] {
@@ -242,4 +245,32 @@ fn a_table_of_points_gives_the_grid_rows_of_the_same_values() {
             }
         }
     }
+}
+
+/// The run-size guards check every point as `rackdrill run` checks a file: a point past a
+/// bound is a row naming the key and the flag that lifts the bound, before anything is built.
+#[test]
+fn a_point_past_the_run_size_bounds_is_a_row_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("large.csv");
+    let doc = rackdrill_json(&[
+        "sweep",
+        "assets/scenarios/tripping_out.toml",
+        "--set",
+        "drillstring.elements=1,100000",
+        "--duration",
+        "4",
+        "--metrics",
+        "steady_hook_load",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    let rows = doc["rows"].as_array().unwrap();
+    assert!(rows[0]["error"].is_null());
+    let e = rows[1]["error"].as_str().unwrap();
+    assert!(
+        e.contains("drillstring.elements") && e.contains("--allow-large"),
+        "{e}"
+    );
 }

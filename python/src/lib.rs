@@ -15,8 +15,8 @@ use pythonize::pythonize;
 use rackdrill::error::Error;
 use rackdrill::results::Record;
 use rackdrill::run::{FidelityChoice, ModelChoice, RunOptions, Runs};
-use rackdrill::study::{AxisSpec, Design, Study, load_base};
 use rackdrill::scenario::GearCoupling;
+use rackdrill::study::{AxisSpec, Design, Study, load_base};
 use rackdrill::well::report::{WellSource, from_files, to_json};
 use rackdrill::well::survey::DepthUnit;
 use rackdrill::well::torque_drag::{BitLoads, Formulation};
@@ -247,7 +247,14 @@ fn study_design<'py>(
     set: Vec<(String, String)>,
     points: Option<PathBuf>,
 ) -> PyResult<(Vec<String>, Bound<'py, PyAny>)> {
-    let study = study_of(py, &scenario_path, &set, points.as_deref(), RunOptions::default(), None)?;
+    let study = study_of(
+        py,
+        &scenario_path,
+        &set,
+        points.as_deref(),
+        RunOptions::default(),
+        None,
+    )?;
     let values = pythonize(py, &study.design.points)?;
     Ok((study.design.keys, values))
 }
@@ -287,7 +294,11 @@ fn run_study<'py>(
     let study = study_of(py, &scenario_path, &set, points.as_deref(), opts, metrics)?;
     let n = study.design.points.len();
     if let Some(i) = indices.iter().find(|&&i| i >= n) {
-        return Err(arg_err(py, "indices", format!("{i} is not a point of the {n}")));
+        return Err(arg_err(
+            py,
+            "indices",
+            format!("{i} is not a point of the {n}"),
+        ));
     }
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(t) = threads {

@@ -1,5 +1,5 @@
 //! `rackdrill compare-rigs [--tripping FILE] [--drilling FILE] [--duration S] [--json]
-//! [--rerun MODE]`: the same string, mud and operation on the rack-and-pinion rig and on the
+//! [--allow-large] [--rerun MODE]`: the same string, mud and operation on the rack-and-pinion rig and on the
 //! drawworks rig, side by side ([`crate::rigs::compare`] for tripping,
 //! [`crate::rigs::compare_drilling`] for the WOB loop while drilling; `docs/rigs.md`). Without
 //! a file it runs the shipped pair; with one, only that one. `--rerun` logs every run's series
@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use serde_json::{Map, Value, json};
 
 use super::{CmdResult, table};
+use crate::budget::RigComparison;
 use crate::results::RunOutput;
 use crate::rigs::kind_name;
 use crate::scenario::{RigKind, Scenario, shipped as shipped_scenario};
@@ -31,6 +32,10 @@ pub struct CompareRigsArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Run even when the estimated memory, steps or work passes the run-size bounds
+    /// (`docs/scenario.md`, "Run-size guards").
+    #[arg(long)]
+    pub allow_large: bool,
     /// Both rigs' runs to Rerun, one plot per compared quantity.
     #[command(flatten)]
     pub rerun: super::RerunArgs,
@@ -61,6 +66,13 @@ pub fn run(args: &CompareRigsArgs) -> CmdResult {
     if let Some(path) = pick(&args.tripping, "tripping_out_drawworks.toml") {
         let s = Scenario::load(&path)?;
         let duration = crate::run::duration(args.duration, s.simulation.duration)?;
+        guard(
+            &s,
+            &path,
+            duration,
+            RigComparison::Tripping,
+            args.allow_large,
+        )?;
         let rows = crate::rigs::compare(&s, &path, duration)?;
         doc.insert(
             "tripping".into(),
@@ -75,6 +87,13 @@ pub fn run(args: &CompareRigsArgs) -> CmdResult {
     if let Some(path) = pick(&args.drilling, "drilling_start_drawworks.toml") {
         let s = Scenario::load(&path)?;
         let duration = crate::run::duration(args.duration, s.simulation.duration)?;
+        guard(
+            &s,
+            &path,
+            duration,
+            RigComparison::Drilling,
+            args.allow_large,
+        )?;
         let rows = crate::rigs::compare_drilling(&s, &path, duration)?;
         doc.insert(
             "drilling".into(),
@@ -106,6 +125,23 @@ pub fn run(args: &CompareRigsArgs) -> CmdResult {
         }
     }
     Ok(0)
+}
+
+/// The run-size guards of one comparison (`crate::budget::guard_compare_rigs`).
+fn guard(
+    s: &Scenario,
+    path: &std::path::Path,
+    duration: f64,
+    comparison: RigComparison,
+    allow_large: bool,
+) -> Result<(), crate::error::Error> {
+    Ok(crate::budget::guard_compare_rigs(
+        s,
+        path,
+        duration,
+        comparison,
+        allow_large,
+    )?)
 }
 
 /// One operation's part of the JSON document.

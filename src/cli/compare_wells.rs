@@ -1,5 +1,5 @@
 //! `rackdrill compare-wells [--vertical FILE] [--horizontal FILE] [--duration S] [--json]
-//! [--rerun MODE]`: the vertical-versus-horizontal comparison of seed 001 section 7.3 (top and
+//! [--allow-large] [--rerun MODE]`: the vertical-versus-horizontal comparison of seed 001 section 7.3 (top and
 //! bit speed, top torque and torque on bit of both cases), side by side; `--rerun` logs both
 //! runs' series as `run --rerun` does for one BHA scenario, under `compare/vertical/` and
 //! `compare/horizontal/`.
@@ -37,6 +37,10 @@ pub struct CompareWellsArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Run even when the estimated memory, steps or work passes the run-size bounds
+    /// (`docs/scenario.md`, "Run-size guards").
+    #[arg(long)]
+    pub allow_large: bool,
     /// Both runs to Rerun, one plot per compared quantity.
     #[command(flatten)]
     pub rerun: super::RerunArgs,
@@ -79,8 +83,9 @@ struct Case {
 }
 
 impl Case {
-    /// Loads a scenario, applies `--duration` and builds its model.
-    fn build(file: PathBuf, duration: f64) -> Result<Self, Error> {
+    /// Loads a scenario, applies `--duration`, checks the run-size guards
+    /// (`crate::budget::guard_bha`, unless `allow_large`) and builds its model.
+    fn build(file: PathBuf, duration: f64, allow_large: bool) -> Result<Self, Error> {
         let mut scenario = BhaScenario::load(&file)?;
         if !(duration.is_finite() && duration > scenario.simulation.transient) {
             return Err(Error::Usage(format!(
@@ -89,6 +94,7 @@ impl Case {
                 file.display()
             )));
         }
+        crate::budget::guard_bha(&scenario, &file, duration, allow_large)?;
         scenario.simulation.duration = duration;
         let well = resolve(&scenario)?;
         let model = BhaModel::from_loads(&scenario, well.as_ref())?;
@@ -138,10 +144,12 @@ fn compare(args: &CompareWellsArgs) -> Result<(Value, [RunOutput; 2]), Error> {
         Case::build(
             file(&args.vertical, "vertical_stick_slip.toml"),
             args.duration,
+            args.allow_large,
         )?,
         Case::build(
             file(&args.horizontal, "horizontal_stick_slip.toml"),
             args.duration,
+            args.allow_large,
         )?,
     ];
     let (v, h) = rayon::join(|| cases[0].run(CASES[0]), || cases[1].run(CASES[1]));

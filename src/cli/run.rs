@@ -1,5 +1,5 @@
 //! `rackdrill run [SCENARIO] [--model analytical|prototype|both] [--fidelity F] [--coupling C]
-//! [--duration S] [--csv FILE] [--json] [--rerun MODE]`.
+//! [--duration S] [--csv FILE] [--json] [--allow-large] [--rerun MODE]`.
 
 use std::path::PathBuf;
 
@@ -35,6 +35,10 @@ pub struct RunArgs {
     /// Pinion-rack coupling replacing the scenario's `gear.coupling` (needs a `[gear]` table).
     #[arg(long, value_enum)]
     coupling: Option<GearCoupling>,
+    /// Run even when the estimated memory, steps or work passes the run-size bounds
+    /// (`docs/scenario.md`, "Run-size guards").
+    #[arg(long)]
+    allow_large: bool,
     #[command(flatten)]
     rerun: super::RerunArgs,
 }
@@ -51,7 +55,7 @@ pub fn run(args: &RunArgs) -> CmdResult {
         fidelity: args.fidelity,
         coupling: args.coupling,
         duration: args.duration,
-        allow_large: false,
+        allow_large: args.allow_large,
     };
     let FileRun { scenario, runs } = run_file(&path, &opts)?;
     let outputs = runs.outputs();

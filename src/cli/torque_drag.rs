@@ -86,6 +86,10 @@ pub struct PrototypeArgs {
     /// Rotary speed of the 3D string (rpm).
     #[arg(long, value_name = "R", default_value_t = DEFAULT_RPM)]
     pub rpm: f64,
+    /// Run the 3D string even when its estimated memory, steps or work passes the run-size
+    /// bounds (`docs/scenario.md`, "Run-size guards").
+    #[arg(long)]
+    pub allow_large: bool,
 }
 
 impl Default for PrototypeArgs {
@@ -96,6 +100,7 @@ impl Default for PrototypeArgs {
             segment_length: Settings::default().segment_length,
             speed: DEFAULT_SPEED,
             rpm: DEFAULT_RPM,
+            allow_large: false,
         }
     }
 }
@@ -209,9 +214,12 @@ pub struct PrototypeReport {
 pub const VIEWER_INTERVAL: f64 = 0.05;
 
 /// Builds the 3D string from `args` and runs the three operations, with a progress bar.
-/// Errors name the option: `--mu`, `--speed`, `--rpm`, `--segment-length`, `--wob`, `--tob`.
-pub fn prototype_report(args: &TorqueDragArgs) -> Result<PrototypeReport, WellError> {
-    let survey = well_source(args)?.read()?;
+/// Errors name the option: `--mu`, `--speed`, `--rpm`, `--segment-length`, `--wob`, `--tob`;
+/// a string past the run-size bounds names `--segment-length` before anything is built
+/// (`crate::budget::guard_string3d`), unless `--allow-large`.
+pub fn prototype_report(args: &TorqueDragArgs) -> Result<PrototypeReport, Error> {
+    let source = well_source(args)?;
+    let survey = source.read()?;
     let string = read_string(&args.string)?;
     let mu = friction(args.mu, &string)?;
     for (name, v) in [
@@ -219,9 +227,9 @@ pub fn prototype_report(args: &TorqueDragArgs) -> Result<PrototypeReport, WellEr
         ("--rpm", args.prototype.rpm),
     ] {
         if !(v.is_finite() && v >= 0.0) {
-            return Err(WellError::Mismatch(format!(
-                "{name} {v}: must be zero or positive"
-            )));
+            return Err(
+                WellError::Mismatch(format!("{name} {v}: must be zero or positive")).into(),
+            );
         }
     }
     check_bit(BitLoads {
@@ -233,6 +241,17 @@ pub fn prototype_report(args: &TorqueDragArgs) -> Result<PrototypeReport, WellEr
         segment_length: args.prototype.segment_length,
         ..Settings::default()
     };
+    // A segment length that is not a positive length is the model's error to name.
+    if settings.segment_length.is_finite() && settings.segment_length > 0.0 {
+        crate::budget::guard_string3d(
+            &string.place(path.total_md())?,
+            &string,
+            &settings,
+            args.rerun.as_ref().map(|_| VIEWER_INTERVAL),
+            source.file(),
+            args.prototype.allow_large,
+        )?;
+    }
     let model = String3dModel::new(&path, &string, mu, settings)?;
     let steps = Timing::steps(&model);
     let bar = super::progress(steps, "3D string");

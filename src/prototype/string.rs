@@ -57,28 +57,38 @@ impl StringElements {
     /// ```
     pub fn of(d: &Drillstring) -> Self {
         let n = d.elements;
-        let element_length = d.length / n as f64;
-        let area = FRAC_PI_4 * (d.pipe_od.powi(2) - d.pipe_id.powi(2));
-        let polar_moment = PI / 32.0 * (d.pipe_od.powi(4) - d.pipe_id.powi(4));
-        let element_mass = d.linear_mass * element_length;
+        let c = ElementConstants::of(d);
         let steel = 4.0 * d.bha_mass / (PI * d.density * d.bha_length);
         let node_mass = (0..=n)
             .map(|k| {
                 let ends = usize::from(k > 0) + usize::from(k < n);
-                0.5 * element_mass * ends as f64 + if k == 0 { d.top_lump_mass } else { 0.0 }
+                0.5 * c.element_mass * ends as f64 + if k == 0 { d.top_lump_mass } else { 0.0 }
             })
             .collect();
         Self {
             elements: n,
-            element_length,
-            area,
-            element_stiffness: d.elastic_modulus * area / element_length,
-            element_mass,
-            polar_moment,
-            element_torsional_stiffness: d.shear_modulus * polar_moment / element_length,
-            element_polar_inertia: d.density * polar_moment * element_length,
+            element_length: c.element_length,
+            area: c.area,
+            element_stiffness: c.element_stiffness,
+            element_mass: c.element_mass,
+            polar_moment: c.polar_moment,
+            element_torsional_stiffness: c.element_torsional_stiffness,
+            element_polar_inertia: c.element_polar_inertia,
             bha_id: (d.bha_od.powi(2) - steel).max(0.0).sqrt(),
             node_mass,
+        }
+    }
+
+    /// The constants every element shares ([`ElementConstants`]).
+    pub fn constants(&self) -> ElementConstants {
+        ElementConstants {
+            element_length: self.element_length,
+            area: self.area,
+            element_stiffness: self.element_stiffness,
+            element_mass: self.element_mass,
+            polar_moment: self.polar_moment,
+            element_torsional_stiffness: self.element_torsional_stiffness,
+            element_polar_inertia: self.element_polar_inertia,
         }
     }
 
@@ -94,6 +104,45 @@ impl StringElements {
             self.element_length / 2.0
         } else {
             self.element_length
+        }
+    }
+}
+
+/// The constants every one of the `n` equal elements shares, in O(1) whatever `n` (the
+/// run-size guards of `crate::budget` read the substep from them without building the nodes;
+/// `docs/scenario.md`, "Run-size guards"). Each field is [`StringElements`]' of the same name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementConstants {
+    /// Element length `dl = L / n` (m).
+    pub element_length: f64,
+    /// Pipe body cross-section `A` (m^2).
+    pub area: f64,
+    /// Element axial stiffness `k_e = E A / dl` (N/m).
+    pub element_stiffness: f64,
+    /// Element mass `m_e = w dl` (kg).
+    pub element_mass: f64,
+    /// Polar moment of area `J_p` (m^4).
+    pub polar_moment: f64,
+    /// Element torsional stiffness `k_t = G J_p / dl` (N m/rad).
+    pub element_torsional_stiffness: f64,
+    /// Polar inertia of the pipe body per element `J_e = rho J_p dl` (kg m^2).
+    pub element_polar_inertia: f64,
+}
+
+impl ElementConstants {
+    /// The element constants of `d` in `d.elements` elements.
+    pub fn of(d: &Drillstring) -> Self {
+        let element_length = d.length / d.elements as f64;
+        let area = FRAC_PI_4 * (d.pipe_od.powi(2) - d.pipe_id.powi(2));
+        let polar_moment = PI / 32.0 * (d.pipe_od.powi(4) - d.pipe_id.powi(4));
+        Self {
+            element_length,
+            area,
+            element_stiffness: d.elastic_modulus * area / element_length,
+            element_mass: d.linear_mass * element_length,
+            polar_moment,
+            element_torsional_stiffness: d.shear_modulus * polar_moment / element_length,
+            element_polar_inertia: d.density * polar_moment * element_length,
         }
     }
 }

@@ -32,7 +32,7 @@ use rapier3d_f64::glamx::{DQuat, DVec3};
 use rapier3d_f64::prelude::*;
 
 use super::error::PrototypeError;
-use super::string::StringElements;
+use super::string::{ElementConstants, StringElements};
 
 /// What drives the string's torsion. Not a scenario field: the shipped scenarios do not rotate
 /// the string and the analytical models are axial, so the scenario map leaves it at rest
@@ -52,6 +52,11 @@ pub struct TorsionParams {
 /// ratio (their modes have the same shapes), and the torsional highest mode stays within the
 /// axial one's stability margin.
 pub fn element_torsional_damping(elements: &StringElements, element_damping: f64) -> f64 {
+    torsional_damping(&elements.constants(), element_damping)
+}
+
+/// [`element_torsional_damping`] from the elements' shared constants.
+pub fn torsional_damping(elements: &ElementConstants, element_damping: f64) -> f64 {
     let me = elements.element_mass;
     element_damping
         * (elements.element_torsional_stiffness * elements.element_polar_inertia

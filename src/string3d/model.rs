@@ -15,7 +15,7 @@ use super::borehole::Borehole;
 use super::settings::Settings;
 use crate::well::WellError;
 use crate::well::min_curvature::WellPath;
-use crate::well::string::{DrillString, PlacedSection};
+use crate::well::string::{DrillString, PlacedSection, Section};
 
 /// Poisson's ratio of steel (labelled assumption, the handbook value 0.3), for `G = E/(2(1+nu))`.
 pub const POISSON: f64 = 0.3;
@@ -104,6 +104,78 @@ struct CrossSection {
     radii_sq: f64,
 }
 
+impl CrossSection {
+    /// The constants of section `s` of steel with Young's modulus `e`.
+    fn of(s: &Section, e: f64) -> Self {
+        let g = e / (2.0 * (1.0 + POISSON));
+        let area = std::f64::consts::PI * (s.od * s.od - s.id * s.id) / 4.0;
+        let i = std::f64::consts::PI * (s.od.powi(4) - s.id.powi(4)) / 64.0;
+        CrossSection {
+            ea: e * area,
+            ga: shear_coefficient(s.od, s.id, POISSON) * g * area,
+            ei: e * i,
+            gj: g * 2.0 * i,
+            linear_mass: s.linear_mass,
+            radii_sq: 0.25 * (s.od * s.od + s.id * s.id),
+        }
+    }
+
+    /// The axial `sqrt(EA/m')`, torsional `sqrt(GJ/J')` and shear-rocking `sqrt(12 kappa G A /
+    /// m')` speeds (m/s), `m'` the linear mass and `J' = m' (r_o^2 + r_i^2) / 2`.
+    fn speeds(&self) -> WaveSpeeds {
+        let jp = 0.5 * self.linear_mass * self.radii_sq;
+        WaveSpeeds {
+            axial: (self.ea / self.linear_mass).sqrt(),
+            torsional: (self.gj / jp).sqrt(),
+            shear: (12.0 * self.ga / self.linear_mass).sqrt(),
+        }
+    }
+}
+
+/// The speeds that set a section's element modes and its fundamental periods (m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveSpeeds {
+    /// Axial wave speed `c = sqrt(EA/m')`.
+    pub axial: f64,
+    /// Torsional wave speed `c_t = sqrt(GJ/J')`.
+    pub torsional: f64,
+    /// Shear-rocking speed `sqrt(12 kappa G A / m')`: the rocking mode of a segment of length
+    /// `h` on its shear springs is this over `h`.
+    pub shear: f64,
+}
+
+impl WaveSpeeds {
+    /// The speeds of string section `s` of steel with Young's modulus `e` (Pa).
+    pub fn of(s: &Section, e: f64) -> Self {
+        CrossSection::of(s, e).speeds()
+    }
+
+    /// The highest element mode of a segment of length `h` (rad/s): the axial `2 c / h`, the
+    /// torsional `2 c_t / h` and the shear rocking (`docs/string3d.md`, "Time step").
+    pub fn element_omega(&self, h: f64) -> f64 {
+        (2.0 * self.axial).max(2.0 * self.torsional).max(self.shear) / h
+    }
+}
+
+/// The number of equal segments a section `length` metres long is cut into: the fewest no
+/// longer than `segment_length` (`docs/string3d.md`, "Formulation").
+pub fn section_segments(length: f64, segment_length: f64) -> usize {
+    section_segment_count(length, segment_length) as usize
+}
+
+/// [`section_segments`] as a float, for any `segment_length` (the run-size guards,
+/// `crate::budget`, count segments that would not fit in a `usize`'s worth of memory).
+pub fn section_segment_count(length: f64, segment_length: f64) -> f64 {
+    (length / segment_length - 1e-9).ceil().max(1.0)
+}
+
+/// The rocking mode of a segment on its two wall contacts, `sqrt(6 k_c / m)` with
+/// `k_c = k_w h / 2` and `m = m' h` (rad/s): `sqrt(3 k_w / m')`, the same for every segment
+/// length (`docs/string3d.md`, "Time step").
+pub fn wall_omega(contact_stiffness: f64, linear_mass: f64) -> f64 {
+    (3.0 * contact_stiffness / linear_mass).sqrt()
+}
+
 impl String3dModel {
     /// Builds the model from a survey path, a string file and a friction coefficient. Errors
     /// (exit code 2): the string does not fit the survey ([`DrillString::place`]), a
@@ -124,29 +196,17 @@ impl String3dModel {
         let sections = string.place(path.total_md())?;
         let borehole = Borehole::new(path, string.hole.diameter);
         let e = string.pipe.youngs_modulus;
-        let g = e / (2.0 * (1.0 + POISSON));
         let cross: Vec<CrossSection> = string
             .section
             .iter()
-            .map(|s| {
-                let area = std::f64::consts::PI * (s.od * s.od - s.id * s.id) / 4.0;
-                let i = std::f64::consts::PI * (s.od.powi(4) - s.id.powi(4)) / 64.0;
-                CrossSection {
-                    ea: e * area,
-                    ga: shear_coefficient(s.od, s.id, POISSON) * g * area,
-                    ei: e * i,
-                    gj: g * 2.0 * i,
-                    linear_mass: s.linear_mass,
-                    radii_sq: 0.25 * (s.od * s.od + s.id * s.id),
-                }
-            })
+            .map(|s| CrossSection::of(s, e))
             .collect();
         // Segments from the surface down: the sections top first.
         let mut segments = Vec::new();
         let mut k = 0;
         for (si, s) in sections.iter().enumerate().rev() {
             let len = s.bottom_md - s.top_md;
-            let n = (len / seg_len - 1e-9).ceil().max(1.0) as usize;
+            let n = section_segments(len, seg_len);
             let h = len / n as f64;
             let c = &cross[si];
             for j in 0..n {
@@ -189,19 +249,8 @@ impl String3dModel {
         // the rocking of the segments on the shear springs sqrt(12 kappa G A / m')/h; the wall's
         // rocking of a segment on its two contacts sqrt(6 k_c / m) (docs/string3d.md, "Time
         // step"). The elements' grow as 1/h, the wall's does not (k_c and m both scale with h).
-        let speeds = |s: &Segment| {
-            let c = &cross[s.section];
-            let jp = 0.5 * c.linear_mass * c.radii_sq;
-            (
-                (c.ea / c.linear_mass).sqrt(),
-                (c.gj / jp).sqrt(),
-                (12.0 * c.ga / c.linear_mass).sqrt(),
-            )
-        };
-        let element_omega = |s: &Segment| {
-            let (ca, ct, cs) = speeds(s);
-            (2.0 * ca).max(2.0 * ct).max(cs) / s.length
-        };
+        let speeds = |s: &Segment| cross[s.section].speeds();
+        let element_omega = |s: &Segment| speeds(s).element_omega(s.length);
         let omega_elements = segments.iter().map(element_omega).fold(0.0, f64::max);
         let omega_max = segments
             .iter()
@@ -211,8 +260,11 @@ impl String3dModel {
             .time_step
             .unwrap_or(settings.step_fraction * 2.0 / omega_max);
         let periods = segments.iter().fold((0.0, 0.0), |(a, t), s| {
-            let (ca, ct, _) = speeds(s);
-            (a + 4.0 * s.length / ca, t + 4.0 * s.length / ct)
+            let c = speeds(s);
+            (
+                a + 4.0 * s.length / c.axial,
+                t + 4.0 * s.length / c.torsional,
+            )
         });
         let beta = 2.0 * settings.element_damping_ratio / omega_elements;
         let half = |s: &Segment| {

@@ -97,6 +97,13 @@ pub enum WellSource {
 }
 
 impl WellSource {
+    /// The survey or profile file.
+    pub fn file(&self) -> &std::path::Path {
+        match self {
+            Self::Survey(file, _) | Self::Profile(file) => file,
+        }
+    }
+
     /// Reads the stations of the survey or of the planned profile.
     pub fn read(&self) -> Result<Vec<SurveyStation>, WellError> {
         match self {
