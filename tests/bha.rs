@@ -560,6 +560,7 @@ fn detournay_law_drills_steadily_with_the_mean_torque_of_its_mean_weight() {
 
 #[test]
 fn sweep_command_writes_a_stick_slip_map() {
+    use rackdrill::cli::ModelArgs;
     use rackdrill::cli::sweep::{SweepArgs, run_sweep};
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("map.csv");
@@ -568,7 +569,10 @@ fn sweep_command_writes_a_stick_slip_map() {
         speeds: Some("10:40:2".into()),
         wobs: Some("100000:100000:1".into()),
         out: out.clone(),
-        duration: Some(35.0),
+        run: ModelArgs {
+            duration: Some(35.0),
+            ..Default::default()
+        },
         ..Default::default()
     };
     assert_eq!(run_sweep(&args).unwrap(), 2);

@@ -309,6 +309,7 @@ fn bad_drive_tables_name_the_file_the_key_and_the_reason() {
 
 #[test]
 fn sweep_control_without_its_table_is_bad_input() {
+    use rackdrill::cli::ModelArgs;
     use rackdrill::cli::sweep::{SweepArgs, run_sweep};
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(REFERENCE).unwrap();
@@ -320,7 +321,10 @@ fn sweep_control_without_its_table_is_bad_input() {
         speeds: Some("10:10:1".into()),
         wobs: Some("100000:100000:1".into()),
         out: dir.path().join("map.csv"),
-        duration: Some(25.0),
+        run: ModelArgs {
+            duration: Some(25.0),
+            ..Default::default()
+        },
         control: Some(ControlKind::Impedance),
         json: true,
         ..Default::default()

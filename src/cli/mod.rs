@@ -78,6 +78,41 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
+/// The choices of a scenario's run, shared by `run` and `sweep` (every point of a study is
+/// such a run): model, fidelity, coupling, duration and the run-size guards.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct ModelArgs {
+    /// Model to run (a BHA scenario runs the coupled BHA model).
+    #[arg(long, value_enum, default_value_t = crate::run::ModelChoice::Analytical)]
+    pub model: crate::run::ModelChoice,
+    /// Prototype fidelity.
+    #[arg(long, value_enum, default_value_t = crate::run::FidelityChoice::Ideal)]
+    pub fidelity: crate::run::FidelityChoice,
+    /// Pinion-rack coupling replacing the scenario's `gear.coupling` (needs a `[gear]` table).
+    #[arg(long, value_enum)]
+    pub coupling: Option<crate::scenario::GearCoupling>,
+    /// Simulated time (s), overriding `simulation.duration` (of every point of a sweep).
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Run even when the estimated memory, steps or work passes the run-size bounds
+    /// (`docs/scenario.md`, "Run-size guards").
+    #[arg(long)]
+    pub allow_large: bool,
+}
+
+impl ModelArgs {
+    /// The library's options of these choices.
+    pub fn options(&self) -> crate::run::RunOptions {
+        crate::run::RunOptions {
+            model: self.model,
+            fidelity: self.fidelity,
+            coupling: self.coupling,
+            duration: self.duration,
+            allow_large: self.allow_large,
+        }
+    }
+}
+
 /// `--rerun MODE` and `--rerun-rate HZ`, shared by the commands that log time series.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct RerunArgs {

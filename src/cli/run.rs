@@ -8,37 +8,23 @@ use clap::Args;
 use super::CmdResult;
 use crate::error::Error;
 use crate::results::RunOutput;
-use crate::run::{FidelityChoice, FileRun, ModelChoice, RunOptions, run_file};
+use crate::run::{FileRun, run_file};
+use crate::scenario::Scenario;
 use crate::scenario::shipped as shipped_scenario;
-use crate::scenario::{GearCoupling, Scenario};
 
 /// Arguments of `run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
     /// Scenario TOML file [default: assets/scenarios/tripping_out.toml].
     scenario: Option<PathBuf>,
-    /// Model to run.
-    #[arg(long, value_enum, default_value_t = ModelChoice::Analytical)]
-    model: ModelChoice,
-    /// Simulated time (s), overriding `simulation.duration`.
-    #[arg(long)]
-    duration: Option<f64>,
+    #[command(flatten)]
+    choices: super::ModelArgs,
     /// Write the time series to this CSV file.
     #[arg(long)]
     csv: Option<PathBuf>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
-    /// Prototype fidelity.
-    #[arg(long, value_enum, default_value_t = FidelityChoice::Ideal)]
-    fidelity: FidelityChoice,
-    /// Pinion-rack coupling replacing the scenario's `gear.coupling` (needs a `[gear]` table).
-    #[arg(long, value_enum)]
-    coupling: Option<GearCoupling>,
-    /// Run even when the estimated memory, steps or work passes the run-size bounds
-    /// (`docs/scenario.md`, "Run-size guards").
-    #[arg(long)]
-    allow_large: bool,
     #[command(flatten)]
     rerun: super::RerunArgs,
 }
@@ -50,13 +36,7 @@ pub fn run(args: &RunArgs) -> CmdResult {
         .scenario
         .clone()
         .unwrap_or_else(|| shipped_scenario("tripping_out.toml"));
-    let opts = RunOptions {
-        model: args.model,
-        fidelity: args.fidelity,
-        coupling: args.coupling,
-        duration: args.duration,
-        allow_large: args.allow_large,
-    };
+    let opts = args.choices.options();
     let FileRun { scenario, runs } = run_file(&path, &opts)?;
     let outputs = runs.outputs();
     if let (Some(csv), Some(last)) = (&args.csv, outputs.last()) {

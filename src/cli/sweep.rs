@@ -12,8 +12,6 @@ use serde_json::json;
 use crate::bha::params::ControlKind;
 use crate::bha::sweep::StickFree;
 use crate::error::Error;
-use crate::run::{FidelityChoice, ModelChoice, RunOptions};
-use crate::scenario::GearCoupling;
 use crate::study::{AxisSpec, Design, Shard, Sheet, SheetFile, Study, load_base};
 
 /// The stick-slip map's default grid on a coupled-BHA scenario given no keys (the seed's
@@ -45,15 +43,9 @@ pub struct SweepArgs {
     /// [default with no key: 50000:150000:5].
     #[arg(long)]
     pub wobs: Option<String>,
-    /// Model of a rig scenario (a BHA scenario runs the coupled BHA model).
-    #[arg(long, value_enum, default_value = "analytical")]
-    pub model: ModelChoice,
-    /// Prototype fidelity.
-    #[arg(long, value_enum, default_value = "ideal")]
-    pub fidelity: FidelityChoice,
-    /// Pinion-rack coupling level (needs a `[gear]` table).
-    #[arg(long, value_enum)]
-    pub coupling: Option<GearCoupling>,
+    /// Model, fidelity, coupling, duration and guards of every point's run.
+    #[command(flatten)]
+    pub run: super::ModelArgs,
     /// The metrics to keep, comma-separated, in that order [default: every metric of the run].
     #[arg(long, value_name = "a,b,...", value_delimiter = ',')]
     pub metrics: Option<Vec<String>>,
@@ -64,9 +56,6 @@ pub struct SweepArgs {
     /// last line is dropped and redone); the rows go on being written to it.
     #[arg(long, value_name = "FILE.csv")]
     pub resume: Option<PathBuf>,
-    /// Simulated time per point (s), overriding the scenario's.
-    #[arg(long)]
-    pub duration: Option<f64>,
     /// Run only shard K of N (1 <= K <= N): the points whose index i has i mod N = K - 1.
     /// Joining the N files: docs/scale-out.md.
     #[arg(long, value_name = "K/N")]
@@ -75,9 +64,6 @@ pub struct SweepArgs {
     /// impedance; docs/control.md); the scenario must hold the controller's table.
     #[arg(long, value_name = "stiff|pi|impedance")]
     pub control: Option<ControlKind>,
-    /// Run points whose estimated size passes the run-size guards (docs/scenario.md).
-    #[arg(long)]
-    pub allow_large: bool,
     /// Print the study (keys, metric columns, every row, the summary) as JSON.
     #[arg(long)]
     pub json: bool,
@@ -119,14 +105,7 @@ pub fn study(args: &SweepArgs) -> Result<Study, Error> {
         Some(table) => Design::from_csv(&base, path, table)?,
         None => Design::grid(&base, path, &axes(args, bha)?)?,
     };
-    let opts = RunOptions {
-        model: args.model,
-        fidelity: args.fidelity,
-        coupling: args.coupling,
-        duration: args.duration,
-        allow_large: args.allow_large,
-    };
-    Study::new(path, base, design, opts, args.metrics.clone())
+    Study::new(path, base, design, args.run.options(), args.metrics.clone())
 }
 
 /// The grid's axes: `--wobs` and `--speeds` (WOB outer, as the stick-slip map), then every

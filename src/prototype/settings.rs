@@ -114,7 +114,7 @@ impl Settings {
     /// assert!((h(1000) - 3.28e-4).abs() < 1e-6);
     /// ```
     pub fn substep_for(&self, elements: &StringElements, element_damping: f64) -> f64 {
-        self.substep_of(&elements.constants(), element_damping)
+        self.substep_of(&elements.constants, element_damping)
     }
 
     /// [`Settings::substep_for`] from the elements' shared constants alone, in O(1) (the

@@ -15,23 +15,9 @@ use crate::scenario::Drillstring;
 pub struct StringElements {
     /// Number of pipe elements n (>= 1).
     pub elements: usize,
-    /// Element length `dl = L / n` (m).
-    pub element_length: f64,
-    /// Pipe body cross-section `A = pi/4 (OD^2 - ID^2)` (m^2).
-    pub area: f64,
-    /// Element axial stiffness `k_e = E A / dl` (N/m), the bar element of 000 §2.2.
-    pub element_stiffness: f64,
-    /// Element mass `m_e = w dl`, tool joints included (kg).
-    pub element_mass: f64,
-    /// Polar moment of area of the pipe body `J_p = pi/32 (OD^4 - ID^4)` (m^4).
-    pub polar_moment: f64,
-    /// Element torsional stiffness `k_t = G J_p / dl` (N m/rad): Saint-Venant torsion of a
-    /// circular tube (uniform shear flow, plane sections stay plane).
-    pub element_torsional_stiffness: f64,
-    /// Polar inertia of the pipe body per element `J_e = rho J_p dl` (kg m^2). The tool joints
-    /// count in the axial mass `w` but not here: the torsional wave speed is then the pipe's
-    /// `c_t = sqrt(G / rho)` (the usual drillstring torsion model, `docs/prototype.md`).
-    pub element_polar_inertia: f64,
+    /// The constants every element shares (also reachable as fields of `self`, through
+    /// `Deref`: `e.element_stiffness`).
+    pub constants: ElementConstants,
     /// Inner diameter of the BHA as a hollow steel cylinder of its mass, length and OD,
     /// `ID^2 = OD^2 - 4 m_b / (pi rho L_b)` (m); the scenario has no BHA ID, and its validation
     /// already requires that the BHA's steel fits in its OD.
@@ -67,28 +53,9 @@ impl StringElements {
             .collect();
         Self {
             elements: n,
-            element_length: c.element_length,
-            area: c.area,
-            element_stiffness: c.element_stiffness,
-            element_mass: c.element_mass,
-            polar_moment: c.polar_moment,
-            element_torsional_stiffness: c.element_torsional_stiffness,
-            element_polar_inertia: c.element_polar_inertia,
+            constants: c,
             bha_id: (d.bha_od.powi(2) - steel).max(0.0).sqrt(),
             node_mass,
-        }
-    }
-
-    /// The constants every element shares ([`ElementConstants`]).
-    pub fn constants(&self) -> ElementConstants {
-        ElementConstants {
-            element_length: self.element_length,
-            area: self.area,
-            element_stiffness: self.element_stiffness,
-            element_mass: self.element_mass,
-            polar_moment: self.polar_moment,
-            element_torsional_stiffness: self.element_torsional_stiffness,
-            element_polar_inertia: self.element_polar_inertia,
         }
     }
 
@@ -110,23 +77,36 @@ impl StringElements {
 
 /// The constants every one of the `n` equal elements shares, in O(1) whatever `n` (the
 /// run-size guards of `crate::budget` read the substep from them without building the nodes;
-/// `docs/scenario.md`, "Run-size guards"). Each field is [`StringElements`]' of the same name.
+/// `docs/scenario.md`, "Run-size guards").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElementConstants {
     /// Element length `dl = L / n` (m).
     pub element_length: f64,
-    /// Pipe body cross-section `A` (m^2).
+    /// Pipe body cross-section `A = pi/4 (OD^2 - ID^2)` (m^2).
     pub area: f64,
-    /// Element axial stiffness `k_e = E A / dl` (N/m).
+    /// Element axial stiffness `k_e = E A / dl` (N/m), the bar element of 000 §2.2.
     pub element_stiffness: f64,
-    /// Element mass `m_e = w dl` (kg).
+    /// Element mass `m_e = w dl`, tool joints included (kg).
     pub element_mass: f64,
-    /// Polar moment of area `J_p` (m^4).
+    /// Polar moment of area of the pipe body `J_p = pi/32 (OD^4 - ID^4)` (m^4).
     pub polar_moment: f64,
-    /// Element torsional stiffness `k_t = G J_p / dl` (N m/rad).
+    /// Element torsional stiffness `k_t = G J_p / dl` (N m/rad): Saint-Venant torsion of a
+    /// circular tube (uniform shear flow, plane sections stay plane).
     pub element_torsional_stiffness: f64,
-    /// Polar inertia of the pipe body per element `J_e = rho J_p dl` (kg m^2).
+    /// Polar inertia of the pipe body per element `J_e = rho J_p dl` (kg m^2). The tool joints
+    /// count in the axial mass `w` but not here: the torsional wave speed is then the pipe's
+    /// `c_t = sqrt(G / rho)` (the usual drillstring torsion model, `docs/prototype.md`).
     pub element_polar_inertia: f64,
+}
+
+/// A string's elements read as their shared constants (`e.element_stiffness`): the constants
+/// are one struct so that the run-size guards can derive them without building the nodes.
+impl std::ops::Deref for StringElements {
+    type Target = ElementConstants;
+
+    fn deref(&self) -> &ElementConstants {
+        &self.constants
+    }
 }
 
 impl ElementConstants {

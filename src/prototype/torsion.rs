@@ -52,7 +52,7 @@ pub struct TorsionParams {
 /// ratio (their modes have the same shapes), and the torsional highest mode stays within the
 /// axial one's stability margin.
 pub fn element_torsional_damping(elements: &StringElements, element_damping: f64) -> f64 {
-    torsional_damping(&elements.constants(), element_damping)
+    torsional_damping(&elements.constants, element_damping)
 }
 
 /// [`element_torsional_damping`] from the elements' shared constants.
