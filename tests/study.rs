@@ -31,6 +31,21 @@ fn bha_study(out: &Path, resume: bool) -> Command {
     c
 }
 
+/// `rackdrill sweep` of the shipped tripping scenario with `args`, its CSV in `dir/out`: the
+/// `--json` document.
+fn rig_study(dir: &Path, out: &str, args: &[&str]) -> serde_json::Value {
+    let out = dir.join(out);
+    let mut all = vec![
+        "sweep",
+        "assets/scenarios/tripping_out.toml",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    all.extend(args);
+    rackdrill_json(&all)
+}
+
 #[test]
 fn a_study_killed_part_way_resumes_to_the_uninterrupted_file() {
     let dir = tempfile::tempdir().unwrap();
@@ -90,21 +105,20 @@ fn a_study_killed_part_way_resumes_to_the_uninterrupted_file() {
 fn a_rig_study_over_two_keys_gives_a_row_per_point_with_its_keys() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("rig.csv");
-    let doc = rackdrill_json(&[
-        "sweep",
-        "assets/scenarios/tripping_out.toml",
-        "--set",
-        "rig.engaged_motors=4:8:3",
-        "--set",
-        "operation.hoisting_speed=0.2:0.6:5",
-        "--model",
-        "analytical",
-        "--duration",
-        "8",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
+    let doc = rig_study(
+        dir.path(),
+        "rig.csv",
+        &[
+            "--set",
+            "rig.engaged_motors=4:8:3",
+            "--set",
+            "operation.hoisting_speed=0.2:0.6:5",
+            "--model",
+            "analytical",
+            "--duration",
+            "8",
+        ],
+    );
     let rows = doc["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 15);
     assert_eq!(doc["failed_points"], 0);
@@ -143,20 +157,18 @@ fn a_rig_study_over_two_keys_gives_a_row_per_point_with_its_keys() {
 #[test]
 fn a_failing_point_is_a_row_and_the_study_goes_on() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("bad.csv");
-    let doc = rackdrill_json(&[
-        "sweep",
-        "assets/scenarios/tripping_out.toml",
-        "--set",
-        "drillstring.length=-100,2000",
-        "--duration",
-        "4",
-        "--metrics",
-        "steady_hook_load",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
+    let doc = rig_study(
+        dir.path(),
+        "bad.csv",
+        &[
+            "--set",
+            "drillstring.length=-100,2000",
+            "--duration",
+            "4",
+            "--metrics",
+            "steady_hook_load",
+        ],
+    );
     let rows = doc["rows"].as_array().unwrap();
     assert_eq!(doc["failed_points"], 1);
     let e = rows[0]["error"].as_str().unwrap();
@@ -209,18 +221,9 @@ fn a_table_of_points_gives_the_grid_rows_of_the_same_values() {
     )
     .unwrap();
     let run = |design: &[&str], out: &str| {
-        let out = dir.path().join(out);
-        let mut args = vec![
-            "sweep",
-            "assets/scenarios/tripping_out.toml",
-            "--duration",
-            "4",
-            "--json",
-            "--out",
-            out.to_str().unwrap(),
-        ];
+        let mut args = vec!["--duration", "4"];
         args.extend(design);
-        rackdrill_json(&args)
+        rig_study(dir.path(), out, &args)
     };
     let doe = run(&["--points", table.to_str().unwrap()], "doe_out.csv");
     let grid = run(
@@ -252,20 +255,18 @@ fn a_table_of_points_gives_the_grid_rows_of_the_same_values() {
 #[test]
 fn a_point_past_the_run_size_bounds_is_a_row_naming_the_key() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("large.csv");
-    let doc = rackdrill_json(&[
-        "sweep",
-        "assets/scenarios/tripping_out.toml",
-        "--set",
-        "drillstring.elements=1,100000",
-        "--duration",
-        "4",
-        "--metrics",
-        "steady_hook_load",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
+    let doc = rig_study(
+        dir.path(),
+        "large.csv",
+        &[
+            "--set",
+            "drillstring.elements=1,100000",
+            "--duration",
+            "4",
+            "--metrics",
+            "steady_hook_load",
+        ],
+    );
     let rows = doc["rows"].as_array().unwrap();
     assert!(rows[0]["error"].is_null());
     let e = rows[1]["error"].as_str().unwrap();

@@ -2,7 +2,8 @@
 
 The functions are the CLI's commands, computed by the same Rust functions:
 
-- ``run(scenario_path, model="analytical", *, fidelity="ideal", coupling=None, duration=None)``
+- ``run(scenario_path, model="analytical", *, fidelity="ideal", coupling=None, duration=None,
+  allow_large=False)``
   is ``rackdrill run SCENARIO --json`` plus the time series as numpy arrays;
 - ``validate(case="all")`` is ``rackdrill validate --case CASE --json``;
 - ``torque_drag(survey, string, mu=None, *, wob=0.0, tob=0.0, formulation="johancsik",

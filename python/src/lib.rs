@@ -83,11 +83,32 @@ fn record<'py>(
     Ok((series, units))
 }
 
+/// The run choices of the CLI's `--model`, `--fidelity`, `--coupling`, `--duration` and
+/// `--allow-large`, by their CLI names.
+fn options(
+    py: Python<'_>,
+    model: &str,
+    fidelity: &str,
+    coupling: Option<&str>,
+    duration: Option<f64>,
+    allow_large: bool,
+) -> PyResult<RunOptions> {
+    Ok(RunOptions {
+        model: choice::<ModelChoice>(py, "model", model)?,
+        fidelity: choice::<FidelityChoice>(py, "fidelity", fidelity)?,
+        coupling: coupling
+            .map(|c| choice::<GearCoupling>(py, "coupling", c))
+            .transpose()?,
+        duration,
+        allow_large,
+    })
+}
+
 /// Runs a scenario file as `rackdrill run SCENARIO --json` does and returns its document
 /// with the time series: `record` and `record_units` for one run; `records` and
 /// `record_units` keyed by model for `model="both"`.
 #[pyfunction]
-#[pyo3(signature = (scenario_path, model = "analytical", *, fidelity = "ideal", coupling = None, duration = None))]
+#[pyo3(signature = (scenario_path, model = "analytical", *, fidelity = "ideal", coupling = None, duration = None, allow_large = false))]
 fn run<'py>(
     py: Python<'py>,
     scenario_path: PathBuf,
@@ -95,16 +116,9 @@ fn run<'py>(
     fidelity: &str,
     coupling: Option<&str>,
     duration: Option<f64>,
+    allow_large: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let opts = RunOptions {
-        model: choice::<ModelChoice>(py, "model", model)?,
-        fidelity: choice::<FidelityChoice>(py, "fidelity", fidelity)?,
-        coupling: coupling
-            .map(|c| choice::<GearCoupling>(py, "coupling", c))
-            .transpose()?,
-        duration,
-        allow_large: false,
-    };
+    let opts = options(py, model, fidelity, coupling, duration, allow_large)?;
     let done = py
         .detach(|| rackdrill::run::run_file(&scenario_path, &opts))
         .map_err(|e| py_err(py, &e))?;
@@ -282,15 +296,7 @@ fn run_study<'py>(
     threads: Option<usize>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let opts = RunOptions {
-        model: choice::<ModelChoice>(py, "model", model)?,
-        fidelity: choice::<FidelityChoice>(py, "fidelity", fidelity)?,
-        coupling: coupling
-            .map(|c| choice::<GearCoupling>(py, "coupling", c))
-            .transpose()?,
-        duration,
-        allow_large,
-    };
+    let opts = options(py, model, fidelity, coupling, duration, allow_large)?;
     let study = study_of(py, &scenario_path, &set, points.as_deref(), opts, metrics)?;
     let n = study.design.points.len();
     if let Some(i) = indices.iter().find(|&&i| i >= n) {
