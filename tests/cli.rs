@@ -259,8 +259,49 @@ fn bha_run_writes_its_channels_to_csv() {
         .collect();
     assert_eq!(last.len(), 11);
     assert!((last[0] - 21.0).abs() < 1e-9, "{last:?}");
-    // WOB near the applied 100 kN while the bit drills.
-    assert!((last[3] - 1e5).abs() < 5e4, "{last:?}");
+    // The WOB against the axial equation `m_a x'' + c_a x' + k_a (x - x(0)) = F_0 - WOB`
+    // (docs/bha.md), averaged over the run: `<WOB> = F_0 - k_a (<x> - x(0)) - c_a (x_end - x(0))/T
+    // - m_a (v_end - v(0))/T`, every term but the last from the file's columns and the scenario's
+    // numbers. The CSV has no axial velocity; the bit's axial motion is the contact mode's
+    // ringing and the lobes' forcing below it, so `|v| <= omega_c max|x - <x>|`,
+    // `omega_c = sqrt((k_c + k_a)/m_a)` (248 rad/s), which bounds the last term by 69 N (7e-4 of
+    // F_0; measured: <WOB> 7.8 N below the other terms, 9.3 N below F_0). The single sample at
+    // 21 s is not held to a bound: the lobes' forcing swings the WOB by up to 65 kN through a
+    // stick-slip cycle.
+    let sc: toml::Value = toml::from_str(
+        &std::fs::read_to_string("assets/scenarios/vertical_stick_slip.toml").unwrap(),
+    )
+    .unwrap();
+    let num = |v: &toml::Value| v.as_float().unwrap();
+    let axial = &sc["axial"];
+    let (m_a, c_a, k_a, f_0) = (
+        num(&axial["mass"]),
+        num(&axial["damping"]),
+        num(&axial["stiffness"]),
+        num(&axial["applied_wob"]),
+    );
+    let k_c = num(&sc["bit"]["formation_stiffness"]);
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let n = rows.len() as f64;
+    let span = rows.last().unwrap()[0] - rows[0][0];
+    let x0 = rows[0][6];
+    assert!((x0 - f_0 / k_c).abs() <= 1e-12, "x(0) = F_0/k_c: {x0}");
+    let mean_wob = rows.iter().map(|r| r[3]).sum::<f64>() / n;
+    let mean_x = rows.iter().map(|r| r[6]).sum::<f64>() / n;
+    let balance = f_0 - k_a * (mean_x - x0) - c_a * (rows.last().unwrap()[6] - x0) / span;
+    let swing = rows
+        .iter()
+        .map(|r| (r[6] - mean_x).abs())
+        .fold(0.0, f64::max);
+    let inertia = m_a * 2.0 * ((k_c + k_a) / m_a).sqrt() * swing / span;
+    assert!(
+        (mean_wob - balance).abs() <= inertia,
+        "mean WOB {mean_wob} against the axial balance {balance}: beyond {inertia} N"
+    );
 }
 
 /// Without the `viz` feature, `--rerun` on `run`, `torque-drag` and `compare-wells` is the same
@@ -395,8 +436,61 @@ fn torque_drag_prototype_json_and_bad_inputs() {
         "prototype",
     ];
     let j = json(&[&base[..], &["--json"]].concat());
-    for key in ["hoisting", "lowering", "rotating"] {
-        assert!(j["hook_load"][key].as_f64().unwrap() > 0.0, "{key}: {j}");
+    // The closed form, from the string file's numbers: in a vertical hole nothing touches the
+    // wall, so the hook holds the buoyed weight `W = (1 - rho_mud/rho_steel) w g L` (equal muds
+    // inside and out; the linear mass is the steel body's, 7850 pi (od^2 - id^2)/4).
+    let file: toml::Value = toml::from_str(&text).unwrap();
+    let num = |v: &toml::Value| v.as_float().unwrap();
+    let section = file["section"].as_array().unwrap().last().unwrap().clone();
+    let (rho_mud, rho_steel) = (
+        num(&file["fluid"]["density_outside"]),
+        num(&file["pipe"]["density"]),
+    );
+    assert_eq!(rho_mud, num(&file["fluid"]["density_inside"]));
+    let (w, length) = (num(&section["linear_mass"]), 300.0);
+    let g = rackdrill::well::string::G;
+    let weight = (1.0 - rho_mud / rho_steel) * w * g * length;
+    let hook = |key: &str| j["hook_load"][key].as_f64().unwrap();
+    // Rotating moves nothing axially: the statics, to round-off (measured 3e-13).
+    assert!(
+        (hook("rotating") - weight).abs() <= 1e-9 * weight,
+        "rotating {} against {weight}",
+        hook("rotating")
+    );
+    // Hoisting and lowering are mirror images of one linear system (no wall contact), so their
+    // dynamic terms cancel in the mean, to round-off.
+    let mean = 0.5 * (hook("hoisting") + hook("lowering"));
+    assert!(
+        (mean - weight).abs() <= 1e-9 * weight,
+        "{mean} against {weight}"
+    );
+    // The dynamic term (no mud drag in the model): the window mean over two fundamental periods
+    // of each axial mode's ringing left by the ramp, which whole periods cancel but for its
+    // decay, at most `zeta_k A_k` (the mean of `A e^(-zeta w t) cos(w t + phi)` over whole
+    // periods is `zeta A cos phi`). Mode k of the fixed-free bar (`omega_k = (2k-1) pi c/(2L)`,
+    // effective mass `8 m/((2k-1) pi)^2`) rings at the hook with `A_k = 4/pi Z v/(2k-1)` after a
+    // velocity step, `Z = sqrt(EA w)`; the half-cosine ramp over two fundamental periods
+    // multiplies that by `1/|1 - (2 f_k t_r)^2|` (the half-sine acceleration pulse's spectrum:
+    // 1/15 at the fundamental); the Kelvin-Voigt damping gives `zeta_k = 0.2 omega_k / omega_max`,
+    // `omega_max = 2 c/h` of the 10 m segments (`docs/string3d.md`). So
+    // `|hook - W| <= 0.2 (pi h/(4L)) 4/pi Z v sum_k 1/(16 (2k-1)^2 - 1)` = 28.2 N, the
+    // fundamental's share 23.1 N; measured 22.3 N (3e-4 of W).
+    let (od, id) = (num(&section["od"]), num(&section["id"]));
+    let ea =
+        num(&file["pipe"]["youngs_modulus"]) * std::f64::consts::FRAC_PI_4 * (od * od - id * id);
+    let (speed, segment) = (0.3, length / 30.0);
+    let zeta_1 = 0.2 * std::f64::consts::PI * segment / (4.0 * length);
+    let modes: f64 = (0..1000)
+        .map(|k| 1.0 / (16.0 * f64::from(2 * k + 1).powi(2) - 1.0))
+        .sum();
+    let dynamic = zeta_1 * 4.0 / std::f64::consts::PI * (ea * w).sqrt() * speed * modes;
+    assert!((dynamic - 28.2).abs() < 0.1, "{dynamic}");
+    for key in ["hoisting", "lowering"] {
+        assert!(
+            (hook(key) - weight).abs() <= dynamic,
+            "{key} {} against {weight}: beyond the ramp's residual ringing {dynamic} N",
+            hook(key)
+        );
     }
     assert!(j["surface_torque"].is_number());
     assert_eq!(j["segments"], 30);

@@ -127,6 +127,52 @@ fn paper_tripping_puts_the_model_on_table_3() {
     }
 }
 
+/// What the paper's tripping fit did not fit (`docs/validation.md`, "The paper's tripping
+/// case"): its premise and its optimality at the grid's resolution, not the closeness to Table 3
+/// the fit minimised.
+/// - The seed's 3-DOF model is linear from a static start, so the peak BHA acceleration is
+///   proportional to the hoisting speed and the time to steady velocity (a 2 % band of that
+///   speed) does not depend on it; the fit left the speed at 0.5 m/s on that ground. At 0.25 m/s
+///   the peak halves to round-off (a few eps per step over the run's 1e4 steps and more: 1e-11;
+///   measured 1.3e-14) and the time is the same sample.
+/// - The shipped `L` = 565 m, `t_r` = 1.41 s is the refined grid's best cell: no neighbour one
+///   step away (5 m, 0.01 s) has a smaller larger-of-the-two relative error (measured: 0.0064 at
+///   the fit, 0.013 to 2.6 at the neighbours, the valley being narrow in `t_r`).
+#[test]
+fn paper_tripping_fit_is_linear_in_speed_and_a_grid_optimum() {
+    let s = Scenario::load(&shipped_scenario("paper_tripping.toml")).unwrap();
+    let with = |length: f64, ramp: f64, speed: f64| {
+        let mut s = s.clone();
+        s.drillstring.length = length;
+        s.operation = rackdrill::scenario::Operation::Tripping {
+            hoisting_speed: speed,
+            ramp_time: ramp,
+        };
+        let out = rackdrill::analytical::run::run(&s, s.simulation.duration).unwrap();
+        let m = |name: &str| out.metric(name).and_then(|m| m.value).unwrap();
+        (m("bha_peak_accel"), m("time_to_steady_velocity"))
+    };
+    let (peak, steady) = with(565.0, 1.41, 0.5);
+    let (half_peak, half_steady) = with(565.0, 1.41, 0.25);
+    assert!(
+        (2.0 * half_peak - peak).abs() <= 1e-11 * peak,
+        "{half_peak} against {peak}"
+    );
+    assert_eq!(half_steady, steady);
+    // 000 Table 3, model column.
+    let off = |(a, t): (f64, f64)| ((a - 0.85).abs() / 0.85).max((t - 1.2).abs() / 1.2);
+    let best = off((peak, steady));
+    for dl in [-5.0, 0.0, 5.0] {
+        for dt in [-0.01, 0.0, 0.01] {
+            let o = off(with(565.0 + dl, 1.41 + dt, 0.5));
+            assert!(
+                o >= best,
+                "L {dl:+} m, t_r {dt:+} s: {o} below the fit's {best}"
+            );
+        }
+    }
+}
+
 #[test]
 fn drilling_start_agrees() {
     let case = check("drilling_start");
@@ -134,14 +180,35 @@ fn drilling_start_agrees() {
 }
 
 #[test]
-fn convergence_is_second_order_and_below_a_thousandth_at_512() {
-    // Linear elements: eigenvalue error O(h^2); the issue asks for < 0.1 % at n = 512.
+fn convergence_is_second_order_and_within_the_rayleigh_ritz_bound_at_512() {
+    // Linear elements: eigenvalue error O(h^2).
     let s = Scenario::load(&shipped_scenario("tripping_out.toml")).unwrap();
     let conv = convergence::rows(&s);
     assert!(conv.iter().all(|r| r.comparison == Comparison::Convergence));
     assert_eq!(conv.len(), 10, "n = 1 .. 512");
+    // Consistent elements are Rayleigh-Ritz: the chain's frequency lies above the continuum's
+    // (n = 1, 2, ..., 512) and, at n = 512, within the interpolation bound
+    // `(kappa h)^2/24 P/(P + m_b sin^2 beta)` = 1.89e-7 (`convergence::error_bound`; by hand:
+    // `(1.316/512)^2/24` = 2.75e-7 times the pipe's modal-mass share 0.687), the row's tolerance
+    // with 1e-3 for the neglected `O((kappa h)^2)` terms (7e-6) and round-off.
+    for r in &conv {
+        assert!(
+            r.analytical.unwrap() > r.prototype.unwrap(),
+            "{}: {:?} not above the continuum {:?}",
+            r.name,
+            r.analytical,
+            r.prototype
+        );
+    }
     let last = conv.last().unwrap();
-    assert!(last.rel_error.unwrap() < 1e-3);
+    let bound = convergence::error_bound(&s, 512);
+    assert!((bound - 1.89e-7).abs() < 0.01e-7, "{bound}");
+    assert_eq!(last.tolerance, Some(convergence::BOUND_MARGIN * bound));
+    assert!(
+        last.rel_error.unwrap() <= convergence::BOUND_MARGIN * bound,
+        "{:?} against the bound {bound}",
+        last.rel_error
+    );
     // Observed order between n = 64 and 128, far from round-off: 2 +- 0.05.
     let e = |i: usize| conv[i].rel_error.unwrap();
     let order = (e(6) / e(7)).log2();

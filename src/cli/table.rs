@@ -7,7 +7,12 @@ use crate::results::output::format_number as num;
 /// The agreement table of `rackdrill validate`, grouped by case.
 pub fn validation_table(r: &crate::validation::Report) -> String {
     let opt = |v: Option<f64>| v.map_or_else(|| "n/a".to_owned(), num);
-    let pct = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{:.3}%", 100.0 * v));
+    let pct = |v: Option<f64>| {
+        v.map_or_else(
+            || "-".to_owned(),
+            |v| format!("{}%", crate::validation::report::percent(v)),
+        )
+    };
     let mut s = String::new();
     for c in &r.cases {
         let _ = writeln!(s, "\n== {}", c.case);

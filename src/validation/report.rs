@@ -124,7 +124,7 @@ impl Report {
     pub fn markdown(&self) -> String {
         let fmt = |v: Option<f64>| v.map_or_else(|| "n/a".to_owned(), |v| format!("{v:.6e}"));
         let pct =
-            |v: Option<f64>| v.map_or_else(|| "n/a".to_owned(), |v| format!("{:.3} %", 100.0 * v));
+            |v: Option<f64>| v.map_or_else(|| "n/a".to_owned(), |v| format!("{} %", percent(v)));
         let mut s = String::new();
         for c in &self.cases {
             s.push_str(&format!("\n### {}\n\n", c.case));
@@ -154,6 +154,25 @@ impl Report {
             self.all_pass
         ));
         s
+    }
+}
+
+/// A relative error or tolerance `v` in per cent for the tables: three decimals, or two
+/// significant digits in exponent form below 0.001 % (a tolerance of 1.9e-7, the Rayleigh-Ritz
+/// bound of the convergence row, would read `0.000`).
+///
+/// ```
+/// use rackdrill::validation::report::percent;
+/// assert_eq!(percent(0.0125), "1.250");
+/// assert_eq!(percent(1.8888e-7), "1.9e-5");
+/// assert_eq!(percent(0.0), "0.000");
+/// ```
+pub fn percent(v: f64) -> String {
+    let p = 100.0 * v;
+    if p != 0.0 && p.abs() < 1e-3 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.3}")
     }
 }
 
