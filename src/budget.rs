@@ -6,7 +6,7 @@
 //! (O(sections) for the 3D string): never a model build, so a guard answers at once even for
 //! an input that would take hours or more memory than the machine has. The time steps are the
 //! models' own rules, computed from the same shared functions where the model has one
-//! ([`crate::prototype::settings::Settings::substep_of`], [`crate::string3d::model::WaveSpeeds`]);
+//! ([`crate::prototype::settings::Settings::substep_for`], [`crate::string3d::model::WaveSpeeds`]);
 //! the unit tests hold every estimate to the built model's step on the shipped cases.
 //!
 //! Memory is `bodies x bytes per body` (measured, `docs/scenario.md`) `+` the record
@@ -17,7 +17,7 @@
 //!
 //! Imports run one way: [`crate::run`] and the commands call the guards here, and
 //! [`crate::error::Error`] wraps their [`Overrun`] (exit code 2); this file names neither (the
-//! model choice arrives as any `clap::ValueEnum`, read by its command-line name).
+//! model choice arrives as [`Models`], which `crate::run::ModelChoice::models` gives).
 
 use std::cmp::Ordering;
 use std::f64::consts::PI;
@@ -429,8 +429,7 @@ fn duration_key(duration: f64, file_duration: f64) -> &'static str {
     }
 }
 
-/// Which rig models a run builds: `analytical`, `prototype` or `both` (the command-line names
-/// of `--model`).
+/// Which rig models a run builds (`crate::run::ModelChoice::models`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Models {
     /// The analytical model runs.
@@ -439,33 +438,19 @@ pub struct Models {
     pub prototype: bool,
 }
 
-impl Models {
-    /// From the command-line name of a `--model` choice; an unknown name checks both.
-    pub fn named(name: &str) -> Self {
-        Self {
-            analytical: name != "prototype",
-            prototype: name != "analytical",
-        }
-    }
-}
-
-/// Checks a rig scenario's run of `duration` seconds on `model` (`crate::run::ModelChoice`,
-/// read by its command-line name) against [`Bounds::FIXED`]; the prototype at its largest
-/// fidelity (the derrick body, and the carriage and pinions of a compliant gear), the bound
-/// holding whichever `--fidelity` runs.
-pub fn guard_scenario<M: clap::ValueEnum>(
+/// Checks a rig scenario's run of `duration` seconds on `models` against [`Bounds::FIXED`];
+/// the prototype at its largest fidelity (the derrick body, and the carriage and pinions of a
+/// compliant gear), the bound holding whichever `--fidelity` runs.
+pub fn guard_scenario(
     scenario: &Scenario,
     path: &Path,
     duration: f64,
-    model: M,
+    models: Models,
     allow_large: bool,
 ) -> Result<(), Overrun> {
     if allow_large {
         return Ok(());
     }
-    let models = model
-        .to_possible_value()
-        .map_or(Models::named("both"), |v| Models::named(v.get_name()));
     let plan = scenario_plan(scenario, duration, models);
     let baseline = scenario_plan(&one_element(scenario), duration, models);
     let keys = Keys {
@@ -721,14 +706,14 @@ pub fn analytical(s: &Scenario, duration: f64) -> Estimate {
     }
 }
 
-/// The prototype's substep: `crate::prototype::settings::Settings::substep_of` on the
+/// The prototype's substep: `crate::prototype::settings::Settings::substep_for` on the
 /// elements' constants (`min(max_substep, 1 / omega_max, 1 / omega_t)`, `omega_max = 2
 /// sqrt(k_e / m_e) = (2 n / L) sqrt(E A / w)`), the block on the rope at the crown
 /// (`omega h <= 0.1`) on a drawworks rig, at most `simulation.time_step`: the rule of
 /// `crate::prototype::scenario_run::params`.
 pub fn prototype_substep(s: &Scenario) -> f64 {
     let settings = crate::prototype::settings::Settings::default();
-    let mut h = settings.substep_of(&ElementConstants::of(&s.drillstring), 0.0);
+    let mut h = settings.substep_for(&ElementConstants::of(&s.drillstring), 0.0);
     if s.rig.kind == RigKind::Drawworks
         && let Some((k, m)) = rope_at_crown(s)
     {
@@ -1320,16 +1305,11 @@ mod tests {
     /// The keys a rig scenario's message names, and the flag.
     #[test]
     fn rig_messages_name_the_key_that_made_the_run_large() {
-        use crate::run::ModelChoice;
         let path = assets("scenarios").join("tripping_out.toml");
         let s = Scenario::load(&path).unwrap();
         let d = s.simulation.duration;
         let big = with_elements(&s, 100_000);
-        for model in [
-            ModelChoice::Analytical,
-            ModelChoice::Prototype,
-            ModelChoice::Both,
-        ] {
+        for model in MODELS {
             let e = crate::error::Error::from(
                 guard_scenario(&big, &path, d, model, false).unwrap_err(),
             );
@@ -1494,10 +1474,9 @@ mod tests {
             d in 1e-2..1e9f64,
             model in 0usize..3,
         ) {
-            use crate::run::ModelChoice;
             let (path, s) = tripping_out();
             let s = with_elements(&s, n);
-            let choice = [ModelChoice::Analytical, ModelChoice::Prototype, ModelChoice::Both][model];
+            let choice = MODELS[model];
             let plan = scenario_plan(&s, d, MODELS[model]);
             let r = guard_scenario(&s, &path, d, choice, false);
             prop_assert_eq!(r.is_err(), plan.exceeds(&Bounds::FIXED).is_some());

@@ -5,11 +5,11 @@
 use std::path::Path;
 
 use clap::ValueEnum;
-use serde::Deserialize;
 use serde_json::Value;
 
 use crate::analytical;
 use crate::bha::BhaScenario;
+use crate::budget::Models;
 use crate::error::Error;
 use crate::input::{parse_toml, read_text};
 use crate::prototype;
@@ -28,6 +28,16 @@ pub enum ModelChoice {
     Prototype,
     /// Both, with the relative difference of every metric.
     Both,
+}
+
+impl ModelChoice {
+    /// The rig models this choice builds, as the run-size guards count them.
+    pub fn models(self) -> Models {
+        Models {
+            analytical: self != ModelChoice::Prototype,
+            prototype: self != ModelChoice::Analytical,
+        }
+    }
 }
 
 /// How much of the rig the prototype models (`docs/prototype.md`, "Fidelity").
@@ -61,7 +71,7 @@ impl FidelityChoice {
 }
 
 /// The choices of one run of a scenario file; the defaults are `rackdrill run`'s.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RunOptions {
     /// Model to run (a BHA scenario always runs the coupled BHA model).
     pub model: ModelChoice,
@@ -74,18 +84,6 @@ pub struct RunOptions {
     /// Lift the run-size guards (`crate::budget`, `docs/scenario.md`, "Run-size guards"):
     /// run an input whose estimated memory or step count passes the stated bounds.
     pub allow_large: bool,
-}
-
-impl Default for RunOptions {
-    fn default() -> Self {
-        Self {
-            model: ModelChoice::Analytical,
-            fidelity: FidelityChoice::Ideal,
-            coupling: None,
-            duration: None,
-            allow_large: false,
-        }
-    }
 }
 
 /// The runs of one scenario file.
@@ -125,11 +123,28 @@ pub struct FileRun {
     pub runs: Runs,
 }
 
-/// The kind of a scenario file: a coupled-BHA scenario (001) declares `model = "bha"` at the
-/// top level, a rig scenario (000) has no `model` key.
-#[derive(Deserialize)]
-struct Kind {
-    model: Option<String>,
+/// Whether a scenario file's TOML (its top-level table) is a coupled-BHA scenario (001),
+/// which declares `model = "bha"` at the top level; a rig scenario (000) has no `model` key.
+pub fn is_bha(top: &toml::Table) -> bool {
+    top.get("model").and_then(|m| m.as_str()) == Some("bha")
+}
+
+/// A scenario file's text read as its kind: a coupled-BHA scenario or a rig scenario.
+enum Parsed {
+    Bha(BhaScenario),
+    Rig(Scenario),
+}
+
+impl Parsed {
+    /// Decides the kind from one parse of the top level, then reads and validates the
+    /// scenario of that kind.
+    fn of(text: &str, path: &Path) -> Result<Self, Error> {
+        Ok(if is_bha(&parse_toml(text, path)?) {
+            Parsed::Bha(BhaScenario::parse(text, path)?)
+        } else {
+            Parsed::Rig(crate::scenario::load_str(text, path)?)
+        })
+    }
 }
 
 /// Reads the scenario file once, decides its kind from one parse and runs it: the coupled BHA
@@ -144,18 +159,18 @@ pub fn run_file(path: &Path, opts: &RunOptions) -> Result<FileRun, Error> {
 /// scenario's keys and runs the edited text. The run-size guards (`crate::budget`) check the
 /// scenario before anything is built, unless `opts.allow_large`.
 pub fn run_text(text: &str, path: &Path, opts: &RunOptions) -> Result<FileRun, Error> {
-    let kind: Kind = parse_toml(text, path)?;
-    if kind.model.as_deref() == Some("bha") {
-        let sc = BhaScenario::parse(text, path)?;
-        let duration = duration(opts.duration, sc.simulation.duration)?;
-        crate::budget::guard_bha(&sc, path, duration, opts.allow_large)?;
-        let out = crate::bha::run(&sc, duration)?;
-        return Ok(FileRun {
-            scenario: None,
-            runs: Runs::One(out),
-        });
-    }
-    let scenario = crate::scenario::load_str(text, path)?;
+    let scenario = match Parsed::of(text, path)? {
+        Parsed::Rig(scenario) => scenario,
+        Parsed::Bha(sc) => {
+            let duration = duration(opts.duration, sc.simulation.duration)?;
+            crate::budget::guard_bha(&sc, path, duration, opts.allow_large)?;
+            let out = crate::bha::run(&sc, duration)?;
+            return Ok(FileRun {
+                scenario: None,
+                runs: Runs::One(out),
+            });
+        }
+    };
     let duration = duration(opts.duration, scenario.simulation.duration)?;
     if opts.coupling.is_some() && scenario.gear.is_none() {
         return Err(Error::Usage(format!(
@@ -164,7 +179,13 @@ pub fn run_text(text: &str, path: &Path, opts: &RunOptions) -> Result<FileRun, E
         )));
     }
     let fidelity = opts.fidelity.fidelity(opts.coupling);
-    crate::budget::guard_scenario(&scenario, path, duration, opts.model, opts.allow_large)?;
+    crate::budget::guard_scenario(
+        &scenario,
+        path,
+        duration,
+        opts.model.models(),
+        opts.allow_large,
+    )?;
     let proto = || prototype::run(&scenario, duration, fidelity);
     let runs = match opts.model {
         ModelChoice::Analytical => Runs::One(analytical::run::run(&scenario, duration)?),
@@ -181,13 +202,7 @@ pub fn run_text(text: &str, path: &Path, opts: &RunOptions) -> Result<FileRun, E
 /// every run of it would report (a design study checks its base scenario with this before
 /// its first point).
 pub fn check_text(text: &str, path: &Path) -> Result<(), Error> {
-    let kind: Kind = parse_toml(text, path)?;
-    if kind.model.as_deref() == Some("bha") {
-        BhaScenario::parse(text, path)?;
-    } else {
-        crate::scenario::load_str(text, path)?;
-    }
-    Ok(())
+    Parsed::of(text, path).map(|_| ())
 }
 
 /// `--duration` if given (a positive number of seconds), else the scenario's.

@@ -92,14 +92,8 @@ def sweep(scenario_path, grid=None, client=None, *, points=None, model="analytic
     specs = _specs(grid)
     scenario_path = str(scenario_path)
     points = None if points is None else str(points)
-    keys, values = study_design(scenario_path, specs, points)
-    indices = list(range(len(values)))
-    if shard is not None:
-        k, _, n = str(shard).partition("/")
-        if not (k.isdigit() and n.isdigit() and 1 <= int(k) <= int(n)):
-            raise InputError(f"shard: `{shard}` is not K/N with 1 <= K <= N", key="shard",
-                             reason=f"`{shard}` is not K/N with 1 <= K <= N", exit_code=2)
-        indices = [i for i in indices if i % int(n) == int(k) - 1]
+    keys, values, indices = study_design(scenario_path, specs, points,
+                                         None if shard is None else str(shard))
     options = dict(points=points, model=model, fidelity=fidelity, coupling=coupling,
                    duration=duration, metrics=metrics, allow_large=allow_large)
     if client is None:

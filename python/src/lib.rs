@@ -16,7 +16,7 @@ use rackdrill::error::Error;
 use rackdrill::results::Record;
 use rackdrill::run::{FidelityChoice, ModelChoice, RunOptions, Runs};
 use rackdrill::scenario::GearCoupling;
-use rackdrill::study::{AxisSpec, Design, Study, load_base};
+use rackdrill::study::{AxisSpec, Design, Shard, Study, load_base};
 use rackdrill::well::report::{WellSource, from_files, to_json};
 use rackdrill::well::survey::DepthUnit;
 use rackdrill::well::torque_drag::{BitLoads, Formulation};
@@ -251,16 +251,21 @@ fn study_of(
     Study::new(scenario_path, base, design, opts, metrics).map_err(err)
 }
 
-/// The keys and the points of a study (`rackdrill.sweep`'s first step): `(keys, points)`,
-/// `points[i]` the values of the keys at point `i` (int, float, str or bool).
+/// The keys and the points of a study (`rackdrill.sweep`'s first step): `(keys, points,
+/// indices)`, `points[i]` the values of the keys at point `i` (int, float, str or bool),
+/// `indices` the points to run: all, or those of `shard` `"K/N"` (`rackdrill::study::Shard`).
 #[pyfunction]
-#[pyo3(signature = (scenario_path, set, points = None))]
+#[pyo3(signature = (scenario_path, set, points = None, shard = None))]
 fn study_design<'py>(
     py: Python<'py>,
     scenario_path: PathBuf,
     set: Vec<(String, String)>,
     points: Option<PathBuf>,
-) -> PyResult<(Vec<String>, Bound<'py, PyAny>)> {
+    shard: Option<&str>,
+) -> PyResult<(Vec<String>, Bound<'py, PyAny>, Vec<usize>)> {
+    let shard = shard
+        .map(|s| s.parse::<Shard>().map_err(|why| arg_err(py, "shard", why)))
+        .transpose()?;
     let study = study_of(
         py,
         &scenario_path,
@@ -269,8 +274,11 @@ fn study_design<'py>(
         RunOptions::default(),
         None,
     )?;
+    let indices = (0..study.design.points.len())
+        .filter(|&i| shard.is_none_or(|s| s.contains(i)))
+        .collect();
     let values = pythonize(py, &study.design.points)?;
-    Ok((study.design.keys, values))
+    Ok((study.design.keys, values, indices))
 }
 
 /// Runs the points `indices` of the study and returns one dict per point, in `indices`'

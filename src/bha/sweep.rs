@@ -31,15 +31,6 @@ pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     }
 }
 
-/// The axis `linspace(lo, hi, n)` of a sweep, or why it is rejected: the set top speed and
-/// the applied WOB must be positive and finite, `lo <= hi`, and `n >= 1`.
-pub fn axis(lo: f64, hi: f64, n: usize) -> Result<Vec<f64>, &'static str> {
-    if n == 0 || !(lo.is_finite() && hi.is_finite()) || lo <= 0.0 || hi < lo {
-        return Err("need 0 < MIN <= MAX and N >= 1");
-    }
-    Ok(linspace(lo, hi, n))
-}
-
 /// The scenario with another set top speed and applied WOB; `base` must have no `[well]`
 /// table (whose hook load sets the WOB).
 pub fn variant(base: &BhaScenario, top_speed: f64, applied_wob: f64) -> BhaScenario {

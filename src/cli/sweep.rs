@@ -14,8 +14,9 @@ use crate::bha::sweep::StickFree;
 use crate::error::Error;
 use crate::study::{AxisSpec, Design, Shard, Sheet, SheetFile, Study, load_base};
 
-/// The stick-slip map's default grid on a coupled-BHA scenario given no keys (the seed's
-/// Figure 16 ranges, `docs/bha.md`): WOB in N, then set top speed in rad/s.
+/// The stick-slip map's keys and default ranges on a coupled-BHA scenario, for `--wobs` and
+/// `--speeds` not given when there is no `--set` (the seed's Figure 16 ranges, `docs/bha.md`):
+/// WOB in N, then set top speed in rad/s.
 const BHA_MAP: [(&str, &str); 2] = [
     ("axial.applied_wob", "50000:150000:5"),
     ("drive.top_speed", "4:30:14"),
@@ -36,11 +37,11 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.csv", conflicts_with_all = ["set", "speeds", "wobs"])]
     pub points: Option<PathBuf>,
     /// BHA map: set top speeds in rad/s as `MIN:MAX:N`, `--set drive.top_speed=MIN:MAX:N`
-    /// [default with no key: 4:30:14].
+    /// [default without --set: 4:30:14].
     #[arg(long)]
     pub speeds: Option<String>,
     /// BHA map: applied WOB in N as `MIN:MAX:N`, `--set axial.applied_wob=MIN:MAX:N`
-    /// [default with no key: 50000:150000:5].
+    /// [default without --set: 50000:150000:5].
     #[arg(long)]
     pub wobs: Option<String>,
     /// Model, fidelity, coupling, duration and guards of every point's run.
@@ -87,19 +88,18 @@ pub struct SweepRerunArgs {
 pub fn study(args: &SweepArgs) -> Result<Study, Error> {
     let path = &args.scenario;
     let mut base = load_base(path)?;
-    let bha = base.get("model").and_then(|m| m.as_str()) == Some("bha");
+    let bha = crate::run::is_bha(&base);
     if let Some(c) = args.control {
         if !bha {
             return Err(Error::Usage(
                 "--control is the coupled BHA model's top-drive controller; on a rig scenario use --set".into(),
             ));
         }
-        let drive = base
-            .entry("drive")
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        if let Some(t) = drive.as_table_mut() {
-            t.insert("control".into(), toml::Value::String(c.name().into()));
-        }
+        crate::study::design::set(
+            &mut base,
+            "drive.control",
+            toml::Value::String(c.name().into()),
+        );
     }
     let design = match &args.points {
         Some(table) => Design::from_csv(&base, path, table)?,
@@ -225,20 +225,19 @@ fn summary(
     json: bool,
 ) -> String {
     let stick = study.is_bha().then(|| {
-        let errors: Vec<bool> = sheet.rows.values().map(|r| r.error.is_some()).collect();
         let free = StickFree::count(
             sheet
-                .column("stick_fraction")
-                .into_iter()
-                .zip(errors)
-                .map(|((_, v), failed)| (v, failed)),
+                .rows
+                .iter()
+                .map(|(&i, r)| (sheet.value(i, "stick_fraction"), r.error.is_some())),
         );
         (bha_control(study), free)
     });
     let model = if study.is_bha() {
         "bha".to_owned()
     } else {
-        format!("{:?}", study.opts.model).to_lowercase()
+        clap::ValueEnum::to_possible_value(&study.opts.model)
+            .map_or_else(String::new, |v| v.get_name().to_owned())
     };
     if json {
         let mut doc = json!({
@@ -334,9 +333,9 @@ fn parse_point(s: &str, keys: usize) -> Result<Vec<f64>, Error> {
 fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) -> Result<(), Error> {
     use crate::viz::map::{Map, MapAxis};
     let design = &study.design;
-    let grid = design.axes.as_ref();
-    // The cells of the map: the points whose keys after the first two are at their first value.
-    let cells: Vec<usize> = match grid {
+    // The cells of the maps: the points whose keys after the first two are at their first
+    // value (none for a table of points).
+    let (cells, maps): (Vec<usize>, Vec<Map>) = match &design.axes {
         Some(axes) => {
             let inner: usize = axes.iter().skip(2).map(|a| a.values.len()).product();
             let n = axes
@@ -344,12 +343,7 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
                 .take(2)
                 .map(|a| a.values.len())
                 .product::<usize>();
-            (0..n).map(|c| c * inner).collect()
-        }
-        None => Vec::new(),
-    };
-    let maps: Vec<Map> = match grid {
-        Some(axes) => {
+            let cells: Vec<usize> = (0..n).map(|c| c * inner).collect();
             let axis = |k: usize| MapAxis {
                 key: axes.get(k).map_or_else(String::new, |a| a.key.clone()),
                 labels: axes.get(k).map_or_else(
@@ -368,23 +362,20 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
                     axis(0),
                 )
             };
-            sheet
+            let maps = sheet
                 .metrics
                 .iter()
-                .map(|(name, unit)| {
-                    let col = sheet.column(name);
-                    let at = |i: usize| col.iter().find(|(j, _)| *j == i).and_then(|(_, v)| *v);
-                    Map {
-                        name: name.clone(),
-                        title: format!("{name} [{unit}]"),
-                        columns: columns.clone(),
-                        rows: rows.clone(),
-                        values: cells.iter().map(|&i| at(i)).collect(),
-                    }
+                .map(|(name, unit)| Map {
+                    name: name.clone(),
+                    title: format!("{name} [{unit}]"),
+                    columns: columns.clone(),
+                    rows: rows.clone(),
+                    values: cells.iter().map(|&i| sheet.value(i, name)).collect(),
                 })
-                .collect()
+                .collect();
+            (cells, maps)
         }
-        None => Vec::new(),
+        None => (Vec::new(), Vec::new()),
     };
     let numeric = |i: usize| -> Vec<f64> {
         design.points[i]
@@ -400,21 +391,24 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
     let chosen = match &args.rerun.rerun_point {
         Some(p) => {
             let want = parse_point(p, design.keys.len().min(2))?;
-            let span = |k: usize| {
-                let vals: Vec<f64> = cells.iter().map(|&i| numeric(i)[k]).collect();
-                let (lo, hi) = vals
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                        (a.min(*v), b.max(*v))
-                    });
-                ((hi - lo) / vals.len() as f64).max(f64::MIN_POSITIVE)
-            };
+            // A grid step of each key, the unit of the distance (computed once).
+            let spans: Vec<f64> = (0..want.len())
+                .map(|k| {
+                    let (lo, hi) = cells
+                        .iter()
+                        .map(|&i| numeric(i)[k])
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                            (a.min(v), b.max(v))
+                        });
+                    ((hi - lo) / cells.len() as f64).max(f64::MIN_POSITIVE)
+                })
+                .collect();
             let d = |i: usize| {
                 numeric(i)
                     .iter()
                     .zip(&want)
-                    .enumerate()
-                    .map(|(k, (v, w))| ((v - w) / span(k)).powi(2))
+                    .zip(&spans)
+                    .map(|((v, w), span)| ((v - w) / span).powi(2))
                     .sum::<f64>()
             };
             sheet
@@ -425,11 +419,12 @@ fn observe(args: &SweepArgs, sink: super::Sink, study: &Study, sheet: &Sheet) ->
         }
         None => {
             let first = sheet.metrics.first().map(|(n, _)| n.as_str()).unwrap_or("");
+            let v = |i: usize| sheet.value(i, first).unwrap_or(f64::MIN);
             sheet
-                .column(first)
-                .into_iter()
-                .max_by(|a, b| a.1.unwrap_or(f64::MIN).total_cmp(&b.1.unwrap_or(f64::MIN)))
-                .map(|(i, _)| i)
+                .rows
+                .keys()
+                .copied()
+                .max_by(|a, b| v(*a).total_cmp(&v(*b)))
         }
     };
     let runs = match chosen {

@@ -12,7 +12,7 @@
 //! `normalized_max_linear_velocity`). [`super::model::PrototypeModel`] sets them.
 
 use super::string::{ElementConstants, StringElements};
-use super::torsion::torsional_damping;
+use super::torsion::element_torsional_damping;
 use crate::gear::CacheLimits;
 
 /// Which integrator carries the gear subsystem (`docs/gears.md`, "In the prototype").
@@ -113,19 +113,16 @@ impl Settings {
     /// // n = 1000: omega_max = 2 sqrt(k_e / m_e) = 3053 rad/s (`docs/prototype.md`).
     /// assert!((h(1000) - 3.28e-4).abs() < 1e-6);
     /// ```
-    pub fn substep_for(&self, elements: &StringElements, element_damping: f64) -> f64 {
-        self.substep_of(&elements.constants, element_damping)
-    }
-
-    /// [`Settings::substep_for`] from the elements' shared constants alone, in O(1) (the
-    /// run-size guards, `crate::budget`).
-    pub fn substep_of(&self, elements: &ElementConstants, element_damping: f64) -> f64 {
+    ///
+    /// It reads only the elements' shared constants, so the run-size guards (`crate::budget`)
+    /// call it without building the nodes; a [`StringElements`] passes as its constants.
+    pub fn substep_for(&self, elements: &ElementConstants, element_damping: f64) -> f64 {
         let me = elements.element_mass;
         let omega_max = 2.0 * (elements.element_stiffness / me).sqrt();
         let beta = 4.0 * element_damping / me;
         let je = elements.element_polar_inertia;
         let omega_t_max = 2.0 * (elements.element_torsional_stiffness / je).sqrt();
-        let beta_t = 4.0 * torsional_damping(elements, element_damping) / je;
+        let beta_t = 4.0 * element_torsional_damping(elements, element_damping) / je;
         [omega_max, beta, omega_t_max, beta_t]
             .into_iter()
             .fold(self.max_substep, |h, rate| h.min(1.0 / rate))

@@ -51,12 +51,7 @@ pub struct TorsionParams {
 /// (`docs/prototype.md`, "Torsion", damping). Both chains then give mode k the same damping
 /// ratio (their modes have the same shapes), and the torsional highest mode stays within the
 /// axial one's stability margin.
-pub fn element_torsional_damping(elements: &StringElements, element_damping: f64) -> f64 {
-    torsional_damping(&elements.constants, element_damping)
-}
-
-/// [`element_torsional_damping`] from the elements' shared constants.
-pub fn torsional_damping(elements: &ElementConstants, element_damping: f64) -> f64 {
+pub fn element_torsional_damping(elements: &ElementConstants, element_damping: f64) -> f64 {
     let me = elements.element_mass;
     element_damping
         * (elements.element_torsional_stiffness * elements.element_polar_inertia

@@ -125,29 +125,7 @@ impl Design {
             .map(|(key, spec)| {
                 check_key(base, file, key)?;
                 let values = match spec {
-                    AxisSpec::Range { lo, hi, n } => {
-                        let integral = |x: f64| (x - x.round()).abs() <= 1e-9 * x.abs().max(1.0);
-                        let xs = crate::bha::sweep::linspace(*lo, *hi, *n);
-                        let integer = match lookup(base, key) {
-                            Some(Value::Integer(_)) => true,
-                            Some(_) => false,
-                            None => xs.iter().all(|x| integral(*x)),
-                        };
-                        if integer {
-                            if let Some(x) = xs.iter().find(|x| !integral(**x)) {
-                                return Err(bad_key(
-                                    file,
-                                    key,
-                                    format!(
-                                        "is a whole number, and {lo}:{hi}:{n} gives {x}; choose N so that the step is whole"
-                                    ),
-                                ));
-                            }
-                            xs.iter().map(|x| Value::Integer(x.round() as i64)).collect()
-                        } else {
-                            xs.into_iter().map(Value::Float).collect()
-                        }
-                    }
+                    AxisSpec::Range { lo, hi, n } => range_values(base, file, key, *lo, *hi, *n)?,
                     AxisSpec::List(items) => items
                         .iter()
                         .map(|v| typed(base, file, key, v.clone()))
@@ -297,7 +275,7 @@ fn check_key(base: &Table, file: &Path, key: &str) -> Result<(), Error> {
 pub fn typed(base: &Table, file: &Path, key: &str, v: Value) -> Result<Value, Error> {
     Ok(match (lookup(base, key), v) {
         (Some(Value::Integer(_)), Value::Float(f)) => {
-            if (f - f.round()).abs() > 1e-9 * f.abs().max(1.0) {
+            if !is_whole(f) {
                 return Err(bad_key(file, key, format!("is a whole number, got {f}")));
             }
             Value::Integer(f.round() as i64)
@@ -307,8 +285,50 @@ pub fn typed(base: &Table, file: &Path, key: &str, v: Value) -> Result<Value, Er
     })
 }
 
-/// Sets a dotted key, creating the tables on its path (checked by [`check_key`]).
-fn set(t: &mut Table, key: &str, v: Value) {
+/// The values of `KEY=lo:hi:n`: integers when the key is an integer in `base`, or is not in
+/// it and every value is whole; else floats. A fractional value of an integer key is an error
+/// naming the key and the range.
+fn range_values(
+    base: &Table,
+    file: &Path,
+    key: &str,
+    lo: f64,
+    hi: f64,
+    n: usize,
+) -> Result<Vec<Value>, Error> {
+    let xs = crate::bha::sweep::linspace(lo, hi, n);
+    let integer = match lookup(base, key) {
+        Some(Value::Integer(_)) => true,
+        Some(_) => false,
+        None => xs.iter().all(|x| is_whole(*x)),
+    };
+    if !integer {
+        return Ok(xs.into_iter().map(Value::Float).collect());
+    }
+    if let Some(x) = xs.iter().find(|x| !is_whole(**x)) {
+        return Err(bad_key(
+            file,
+            key,
+            format!(
+                "is a whole number, and {lo}:{hi}:{n} gives {x}; choose N so that the step is whole"
+            ),
+        ));
+    }
+    Ok(xs
+        .iter()
+        .map(|x| Value::Integer(x.round() as i64))
+        .collect())
+}
+
+/// Whether `x` is a whole number to rounding (1e-9 of its size): the integral values of a
+/// range such as `4:8:3`, computed in floating point.
+fn is_whole(x: f64) -> bool {
+    (x - x.round()).abs() <= 1e-9 * x.abs().max(1.0)
+}
+
+/// Sets a dotted key, creating the tables on its path (a design's keys are checked first by
+/// [`check_key`]).
+pub fn set(t: &mut Table, key: &str, v: Value) {
     let (parents, last) = key
         .rsplit_once('.')
         .map_or((None, key), |(p, l)| (Some(p), l));

@@ -40,7 +40,7 @@ pub use sheet::{Sheet, SheetFile};
 
 use crate::error::Error;
 use crate::input::{InputError, read_text};
-use crate::run::{FileRun, RunOptions, run_text};
+use crate::run::{FileRun, RunOptions, is_bha, run_text};
 
 /// One metric of a point's run.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,8 +95,9 @@ impl Study {
         opts: RunOptions,
         metrics: Option<Vec<String>>,
     ) -> Result<Self, Error> {
-        let bha = base.get("model").and_then(|m| m.as_str()) == Some("bha");
-        if bha && base.contains_key("well") && design.keys.iter().any(|k| k == "axial.applied_wob")
+        if is_bha(&base)
+            && base.contains_key("well")
+            && design.keys.iter().any(|k| k == "axial.applied_wob")
         {
             return Err(InputError::invalid(
                 scenario,
@@ -131,7 +132,7 @@ impl Study {
 
     /// Whether the scenario is a coupled-BHA scenario (`model = "bha"`).
     pub fn is_bha(&self) -> bool {
-        self.base.get("model").and_then(|m| m.as_str()) == Some("bha")
+        is_bha(&self.base)
     }
 
     /// The runs of point `i`, as `rackdrill run` would give them for the edited file.

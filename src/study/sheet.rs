@@ -64,13 +64,10 @@ impl Sheet {
             .collect()
     }
 
-    /// The value of metric `name` at every row, in point order (`None` where missing).
-    pub fn column(&self, name: &str) -> Vec<(usize, Option<f64>)> {
-        let k = self.metrics.iter().position(|(n, _)| n == name);
-        self.rows
-            .iter()
-            .map(|(&i, r)| (i, k.and_then(|k| r.values[k])))
-            .collect()
+    /// The value of metric `name` at point `i` (`None`: no such row or metric, or no value).
+    pub fn value(&self, i: usize, name: &str) -> Option<f64> {
+        let k = self.metrics.iter().position(|(n, _)| n == name)?;
+        self.rows.get(&i).and_then(|r| r.values[k])
     }
 
     /// Rows that failed.
@@ -182,10 +179,11 @@ impl SheetFile {
         let whole = text.rfind('\n').map_or("", |k| &text[..=k]);
         let sheet = parse(whole, path, design)?;
         if whole.len() < text.len() {
-            std::fs::write(path, whole).map_err(|source| Error::Output {
-                path: path.to_owned(),
-                source,
-            })?;
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .and_then(|f| f.set_len(whole.len() as u64))
+                .map_err(|source| fresh.io_error(source))?;
         }
         let written = (!whole.is_empty()).then(|| sheet.metrics.clone());
         Ok((Self { written, ..fresh }, sheet))
@@ -205,41 +203,43 @@ impl SheetFile {
         self.append(line.as_bytes())
     }
 
-    fn append(&mut self, bytes: &[u8]) -> Result<(), Error> {
-        let io = |source| Error::Output {
+    /// An I/O error on the file, as the CLI reports it.
+    fn io_error(&self, source: std::io::Error) -> Error {
+        Error::Output {
             path: self.path.clone(),
             source,
-        };
-        if self.file.is_none() {
-            let f = std::fs::OpenOptions::new()
+        }
+    }
+
+    fn append(&mut self, bytes: &[u8]) -> Result<(), Error> {
+        let written = match &mut self.file {
+            Some(f) => f.write_all(bytes).and_then(|()| f.flush()),
+            None => std::fs::OpenOptions::new()
                 .append(true)
                 .open(&self.path)
-                .map_err(io)?;
-            self.file = Some(f);
-        }
-        let f = self.file.as_mut().expect("opened above");
-        f.write_all(bytes).and_then(|()| f.flush()).map_err(io)
+                .and_then(|mut f| {
+                    f.write_all(bytes).and_then(|()| f.flush())?;
+                    self.file = Some(f);
+                    Ok(())
+                }),
+        };
+        written.map_err(|source| self.io_error(source))
     }
 
     /// Replaces the file with the whole sheet in point order: written beside it and renamed
     /// over it, so that a kill leaves either the old file or the new one. A path that is not a
     /// regular file (`/dev/stdout`, a pipe) is written in place: a rename would replace it.
     pub fn rewrite(&mut self, sheet: &Sheet, design: &Design) -> Result<(), Error> {
-        let io = |source| Error::Output {
-            path: self.path.clone(),
-            source,
+        let text = sheet.to_csv(design);
+        let written = if std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file()) {
+            std::fs::write(&self.path, text)
+        } else {
+            let mut tmp = self.path.clone().into_os_string();
+            tmp.push(".part");
+            let tmp = PathBuf::from(tmp);
+            std::fs::write(&tmp, text).and_then(|()| std::fs::rename(&tmp, &self.path))
         };
-        if std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file()) {
-            std::fs::write(&self.path, sheet.to_csv(design)).map_err(io)?;
-            self.file = None;
-            self.written = Some(sheet.metrics.clone());
-            return Ok(());
-        }
-        let mut tmp = self.path.clone().into_os_string();
-        tmp.push(".part");
-        let tmp = PathBuf::from(tmp);
-        std::fs::write(&tmp, sheet.to_csv(design)).map_err(io)?;
-        std::fs::rename(&tmp, &self.path).map_err(io)?;
+        written.map_err(|source| self.io_error(source))?;
         self.file = None;
         self.written = Some(sheet.metrics.clone());
         Ok(())
