@@ -83,7 +83,8 @@ fn rig_step(c: &mut Criterion) {
         start_travel: 0.0,
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
-        carriage: Carriage::Free { mass: 40000.0 },
+        pinion_damping: 0.0,
+        carriage: Carriage::free(40000.0),
         substep: 1e-4,
     })
     .unwrap();

@@ -217,6 +217,7 @@ fn rig(mesh: GearMesh, pinions: usize, carriage: Carriage) -> RapierRig {
         start_travel: 0.0,
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
+        pinion_damping: 0.0,
         carriage,
         substep: 1e-4,
     })
@@ -260,7 +261,7 @@ fn quasi_static_tooth_force_balances_the_torque_along_the_line_of_action() {
 /// Pull up, push down, pull: a torque `T0 cos(2 pi f t)` on every pinion against a carriage on
 /// a spring-damper to ground (the string), returns the flank series of pinion 0 and its mesh force.
 fn reversal_run(mesh: GearMesh, pinions: usize) -> (Vec<i8>, Vec<f64>, Vec<Vec<i8>>) {
-    let mut r = rig(mesh, pinions, Carriage::Free { mass: 4000.0 });
+    let mut r = rig(mesh, pinions, Carriage::free(4000.0));
     let (t0, f, ks, cs) = (2e4, 2.0, 1e8, 2e5);
     let steps = 5000; // 0.5 s: one period, reversals at 0.125 s and 0.375 s
     let mut flank = Vec::new();
@@ -328,7 +329,7 @@ fn exact_involute_support_contains_the_faceted_tooth() {
 /// its O(h) offset `a h t / 2` (93 um at 0.1 s) does not mask the mesh compliance.
 fn deviation_from_rigid(mesh: GearMesh) -> f64 {
     let r = mesh.geometry.pitch_radius();
-    let mut rig = rig(mesh, 1, Carriage::Free { mass: 4000.0 });
+    let mut rig = rig(mesh, 1, Carriage::free(4000.0));
     let torque = 2e4;
     rig.torques[0] = torque;
     let a = torque / r / (4000.0 + 200.0 + 6.25 / (r * r));
@@ -483,7 +484,7 @@ fn pinions_in_phase_share_the_load_equally() {
     // load-sharing ratio is 1 up to the residual vibration (1 %).
     use rackdrill::results::metrics::gear::load_sharing_min;
     let g = GearGeometry::reference();
-    let mut r = rig(tooth_mesh(g, 2.8e9), 2, Carriage::Free { mass: 4000.0 });
+    let mut r = rig(tooth_mesh(g, 2.8e9), 2, Carriage::free(4000.0));
     r.torques = vec![2e4, 2e4];
     let mut forces = Vec::new();
     for i in 0..3000 {
@@ -575,7 +576,8 @@ fn two_pinion_spec() -> RigSpec {
         start_travel: 0.0,
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
-        carriage: Carriage::Free { mass: 4000.0 },
+        pinion_damping: 0.0,
+        carriage: Carriage::free(4000.0),
         substep: 1e-4,
     }
 }
@@ -835,7 +837,7 @@ fn iso6336_critical_section_matches_the_hobbed_fillet() {
 fn multibody_step_is_symplectic_euler_in_closed_form() {
     let g = GearGeometry::reference();
     let mc = 4000.0;
-    let build = || rig(tooth_mesh(g, 2.8e9), 1, Carriage::Free { mass: mc });
+    let build = || rig(tooth_mesh(g, 2.8e9), 1, Carriage::free(mc));
     let (mut r, mut pipeline) = (build(), build());
     let (mp, j, h) = (r.spec.pinion_mass, r.spec.pinion_inertia, r.spec.substep);
     let (torque, force) = (2e4, 1e4);

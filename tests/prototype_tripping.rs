@@ -1,7 +1,6 @@
 //! The prototype against closed forms: static equilibrium in mud, steady tripping, motor
 //! velocity control and saturation.
 
-use rackdrill::prototype::PrototypeError;
 use rackdrill::prototype::lumped_chain::fundamental_mode;
 use rackdrill::prototype::model::{
     Drive, MotorParams, MudParams, PrototypeModel, PrototypeParams, Start,
@@ -190,10 +189,13 @@ fn the_integral_does_not_wind_up_at_the_torque_limit() {
 }
 
 /// One motor cannot hold the string (needs ~350 kN m, has 60): the command saturates, the
-/// torque never exceeds the limit, and the carriage runs off the rack, which stops the run with
-/// a diagnostic naming the time.
+/// torque never exceeds the limit, and the carriage drops onto its lower stop (the
+/// `carriage_guide` limit, `settings.stop_clearance` below its start) and rests there: over the
+/// last second its travel is the stop's to 1e-6 m, and the stop carries what the motor cannot,
+/// `W - T_max / r` with `W = m_t g + F_hook(0)` the hanging load, within 1 % of `W` (the string
+/// still rings on its damped mode after the drop).
 #[test]
-fn one_motor_saturates_and_the_run_stops_with_a_diagnostic() {
+fn one_motor_saturates_and_the_carriage_lands_on_its_stop() {
     let m = MotorParams {
         engaged: 1,
         ..MotorParams::reference()
@@ -205,22 +207,42 @@ fn one_motor_saturates_and_the_run_stops_with_a_diagnostic() {
         }),
         Drive::Motors(m),
     );
+    let (m_t, g, r) = (
+        params.rig.top_drive_mass,
+        params.gravity,
+        params.rig.pitch_radius,
+    );
+    let clearance = params.settings.stop_clearance;
     let model = PrototypeModel::new(params).unwrap();
     let mut p = PrototypeState::new(&model);
-    let mut max_torque = 0.0f64;
-    let err = loop {
-        match p.step(&model) {
-            Ok(()) => max_torque = max_torque.max(p.motor_torque().abs()),
-            Err(e) => break e,
-        }
-        assert!(p.time() < 60.0, "the carriage should leave the rack");
-    };
-    assert!(
-        matches!(&err, PrototypeError::Unstable { reason, .. } if reason.contains("rack")),
-        "{err}"
-    );
+    let rec = p.run(&model, 8.0, 100.0).unwrap();
     assert!(p.saturated_time() > 0.0);
-    assert!(max_torque <= m.torque_max * (1.0 + 1e-12));
+    let torque = rec.get("motor_torque").unwrap();
+    assert!(
+        torque
+            .iter()
+            .all(|t| t.abs() <= m.torque_max * (1.0 + 1e-12)),
+        "torque beyond the limit"
+    );
+    let w = m_t * g + rec.get("hook_load").unwrap()[0];
+    let late = |name: &str| -> Vec<f64> {
+        rec.time
+            .iter()
+            .zip(rec.get(name).unwrap())
+            .filter(|(t, _)| **t >= 7.0)
+            .map(|(_, v)| *v)
+            .collect()
+    };
+    for x in late("top_drive_position") {
+        assert!((x + clearance).abs() < 1e-6, "travel {x} m off the stop");
+    }
+    let stop = late("carriage_stop_force");
+    let mean = stop.iter().sum::<f64>() / stop.len() as f64;
+    let expected = w - m.torque_max / r;
+    assert!(
+        (mean - expected).abs() < 0.01 * w,
+        "stop force {mean} N, expected {expected} N"
+    );
 }
 
 #[test]

@@ -17,7 +17,7 @@ use parry3d_f64::math::Vector;
 use super::GearError;
 use super::loads::MeshLoad;
 use super::mesh::CacheLimits;
-use super::rig::{Carriage, RigSpec};
+use super::rig::{Carriage, RigSpec, stop_velocity};
 
 /// The gear subsystem in reduced coordinates: its constants. The state it advances is a
 /// [`PlanarState`] ([`PlanarRig::initial_state`]).
@@ -39,6 +39,8 @@ pub struct PlanarState {
     pub torques: Vec<f64>,
     /// External force on the carriage along X (N).
     pub carriage_force: f64,
+    /// The force of the carriage's stops on it along X over the last step (N, 0 off them).
+    pub stop_force: f64,
     /// Simulated time (s).
     pub time: f64,
     travel: f64,
@@ -69,6 +71,7 @@ impl PlanarRig {
             loads: vec![MeshLoad::default(); n],
             torques: vec![0.0; n],
             carriage_force: 0.0,
+            stop_force: 0.0,
             time: 0.0,
             travel: 0.0,
             velocity: 0.0,
@@ -111,7 +114,7 @@ impl PlanarRig {
         let mut force = st.carriage_force;
         for k in 0..self.spec.pinions {
             let c = self.centre(st, k);
-            let mut torque = st.torques[k];
+            let mut torque = st.torques[k] - self.spec.pinion_damping * st.rates[k];
             for t in &st.loads[k].teeth {
                 force += t.force.x;
                 // Moment about -Z of the tooth force.
@@ -120,9 +123,16 @@ impl PlanarRig {
             st.rates[k] += h * torque / self.spec.pinion_inertia;
             st.angles[k] += h * st.rates[k];
         }
-        if let Carriage::Free { mass } = self.spec.carriage {
+        st.stop_force = 0.0;
+        if let Carriage::Free { mass, stops } = self.spec.carriage {
             let total = mass + self.spec.pinions as f64 * self.spec.pinion_mass;
             st.velocity += h * force / total;
+            // The carriage's stops, as the rapier rig's (`super::rig::stop_velocity`): the mass
+            // matrix is diagonal, so the stop's impulse is `(m_c + N m_p) (w_stop - w)`.
+            if let Some(w) = stop_velocity(st.travel, st.velocity, stops, h) {
+                st.stop_force = total * (w - st.velocity) / h;
+                st.velocity = w;
+            }
             st.travel += h * st.velocity;
         }
         st.time += h;

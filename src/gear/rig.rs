@@ -53,7 +53,37 @@ pub enum Carriage {
     Free {
         /// Carriage mass without the pinions (kg).
         mass: f64,
+        /// The joint's limits `[lower, upper]` on the carriage travel from its start (m): one-sided
+        /// stops ([`stop_velocity`]); infinite bounds mean none.
+        stops: [f64; 2],
     },
+}
+
+impl Carriage {
+    /// A free carriage of mass `mass` (kg) without stops.
+    pub const fn free(mass: f64) -> Self {
+        Carriage::Free {
+            mass,
+            stops: [f64::NEG_INFINITY, f64::INFINITY],
+        }
+    }
+}
+
+/// The velocity at which a coordinate at `s` (m) moving at `w` (m/s, after the step's forces)
+/// ends the step of `h` (s) on or inside its stops `[lo, hi]` (m), if it would pass one: `(lim -
+/// s) / h`, the velocity-level one-sided limit of rapier's joint limits (restitution 0, no
+/// bounce: the stop takes the travel's momentum, an inelastic end stop), else `None`.
+///
+/// The stop's impulse is what takes `w` there: `m_eff (w_stop - w)`, its force that over `h`.
+pub fn stop_velocity(s: f64, w: f64, [lo, hi]: [f64; 2], h: f64) -> Option<f64> {
+    let next = s + h * w;
+    if next > hi {
+        Some((hi - s) / h)
+    } else if next < lo {
+        Some((lo - s) / h)
+    } else {
+        None
+    }
 }
 
 /// Rig parameters.
@@ -69,6 +99,9 @@ pub struct RigSpec {
     pub pinion_mass: f64,
     /// Pinion moment of inertia about its axis (kg m^2).
     pub pinion_inertia: f64,
+    /// Viscous damping of each pinion's joint (N m s/rad): the URDF's `<dynamics damping>`, a
+    /// torque `-c w` about the axis.
+    pub pinion_damping: f64,
     /// Carriage.
     pub carriage: Carriage,
     /// Carriage travel along the rack at the start, a whole number of pitches (m): where on
@@ -143,6 +176,8 @@ pub struct RapierRig {
     pub torques: Vec<f64>,
     /// External force on the carriage along X (N).
     pub carriage_force: f64,
+    /// The force of the carriage's stops on it along X over the last substep (N, 0 off them).
+    pub stop_force: f64,
     /// Simulated time (s).
     pub time: f64,
     /// Tooth-pair cache of `tooth_contact` (`None`: the pairs are queried every step).
@@ -307,10 +342,18 @@ impl Stepper {
     }
 
     /// One step `h` (module doc): the generalized force `sum_i J_i^T [f_i; t_i]` of the bodies'
-    /// user forces and torques (about their centres of mass), `v <- v + h M^-1 Q`,
-    /// `q <- q + h v` (the displacement held until [`Self::sync_bodies`]). The bodies keep the
-    /// poses and velocities of the last [`Self::sync_bodies`].
-    fn step(&mut self, world: &mut PhysicsWorld, h: f64) {
+    /// user forces and torques (about their centres of mass), `v <- v + h M^-1 Q`, then the stop
+    /// `stop` (a [`Self::body_index`] and its stops on the body's travel along X,
+    /// [`stop_velocity`]), then `q <- q + h v` (the displacement held until
+    /// [`Self::sync_bodies`]). The bodies keep the poses and velocities of the last
+    /// [`Self::sync_bodies`]. Returns the stop's force on the body along X (N).
+    ///
+    /// The stop: with `d` the body's row of travel along X in the joint coordinates
+    /// (`s = d^T q`), a generalized impulse `d lambda` changes the travel's rate by
+    /// `d^T M^-1 d lambda`, so `lambda = (w_stop - w) / (d^T M^-1 d)`, and the force is
+    /// `lambda / h` (Lagrange: `d lambda` is the generalized impulse of a force along X on the
+    /// body).
+    fn step(&mut self, world: &mut PhysicsWorld, h: f64, stop: Option<(usize, [f64; 2])>) -> f64 {
         let bodies = &world.bodies;
         let mb = world
             .multibody_joints
@@ -329,6 +372,29 @@ impl Stepper {
             .gemv(1.0, &self.inverse_mass, &self.force, 0.0);
         mb.generalized_velocity_mut()
             .axpy(h, &self.acceleration, 1.0);
+        let mut stop_force = 0.0;
+        if let Some((body, stops)) = stop {
+            let (s, w) = self.motion(mb, body, 0);
+            if let Some(target) = stop_velocity(s, w, stops, h) {
+                let row: Vec<(usize, f64)> = self.jacobians[body]
+                    .entries
+                    .iter()
+                    .filter(|e| e.row == 0)
+                    .map(|e| (e.dof, e.value))
+                    .collect();
+                let mobility: f64 = row
+                    .iter()
+                    .flat_map(|&(a, da)| row.iter().map(move |&(b, db)| (a, da, b, db)))
+                    .map(|(a, da, b, db)| da * self.inverse_mass[(a, b)] * db)
+                    .sum();
+                let lambda = (target - w) / mobility;
+                let mut v = mb.generalized_velocity_mut();
+                for &(b, db) in &row {
+                    v.axpy(lambda * db, &self.inverse_mass.column(b), 1.0);
+                }
+                stop_force = lambda / h;
+            }
+        }
         for (d, v) in self
             .pending
             .iter_mut()
@@ -336,6 +402,7 @@ impl Stepper {
         {
             *d += h * v;
         }
+        stop_force
     }
 
     /// The pending displacement into rapier's joint coordinates, rapier's forward kinematics of
@@ -401,7 +468,7 @@ impl RapierRig {
         let rack = world.insert_body(RigidBodyBuilder::fixed());
         let carriage = match spec.carriage {
             Carriage::Held => None,
-            Carriage::Free { mass } => {
+            Carriage::Free { mass, .. } => {
                 let h = world.insert_body(
                     RigidBodyBuilder::dynamic()
                         .translation(Vector::new(spec.start_travel, r, 0.0))
@@ -481,6 +548,7 @@ impl RapierRig {
             loads: vec![MeshLoad::default(); n],
             torques: vec![0.0; n],
             carriage_force: 0.0,
+            stop_force: 0.0,
             time: 0.0,
             cache: None,
             stepper,
@@ -533,7 +601,11 @@ impl RapierRig {
     /// rapier's multibody API (module doc). After [`Self::sync_bodies`], `self.world.step()`
     /// takes the same step through rapier's pipeline.
     pub fn integrate(&mut self) {
-        self.stepper.step(&mut self.world, self.spec.substep);
+        let stop = match (self.spec.carriage, self.carriage_index) {
+            (Carriage::Free { stops, .. }, Some(c)) => Some((c, stops)),
+            _ => None,
+        };
+        self.stop_force = self.stepper.step(&mut self.world, self.spec.substep, stop);
     }
 
     /// Puts the rig's state into the world's joints and bodies: the displacement of the steps
@@ -545,7 +617,7 @@ impl RapierRig {
     }
 
     /// Evaluates the meshes and sets every body's force and torque: the mesh forces, the motor
-    /// torques and the carriage force.
+    /// torques, the pinion joints' damping and the carriage force.
     pub fn apply_loads(&mut self) {
         self.evaluate_meshes();
         let r = self.spec.mesh.geometry.pitch_radius();
@@ -553,6 +625,8 @@ impl RapierRig {
             // The torques about the pinion's centre of mass, on its axis, where the joint
             // coordinates put it (the body's pose is the last synchronised one).
             let c = Vector::new(self.pinion_travel(self.multibody(), k).0, r, 0.0);
+            // The joint's viscous damping about -Z, `-c w`.
+            let damping = -self.spec.pinion_damping * self.pinion_rate(k);
             let rb = &mut self.world.bodies[h];
             rb.reset_forces(false);
             rb.reset_torques(false);
@@ -560,7 +634,7 @@ impl RapierRig {
                 rb.add_force(t.force, true);
                 rb.add_torque((t.point - c).cross(t.force), true);
             }
-            rb.add_torque(Vector::new(0.0, 0.0, -self.torques[k]), true);
+            rb.add_torque(Vector::new(0.0, 0.0, -(self.torques[k] + damping)), true);
         }
         if let Some(c) = self.carriage {
             let rb = &mut self.world.bodies[c];

@@ -88,6 +88,8 @@ pub struct PinionLayout {
     pub mass: f64,
     /// Moment of inertia of one pinion about its axis (kg m^2).
     pub inertia: f64,
+    /// Viscous damping of one pinion's joint, its `<dynamics damping>` (N m s/rad).
+    pub damping: f64,
 }
 
 impl PinionLayout {
@@ -137,6 +139,7 @@ impl PinionLayout {
             spacing: 0.0,
             mass: 0.0,
             inertia: 0.0,
+            damping: 0.0,
         };
         let mut first: Option<(DVec3, DVec3)> = None;
         for k in 1.. {
@@ -179,6 +182,7 @@ impl PinionLayout {
                     first = Some((axis, centre));
                     layout.mass = mass;
                     layout.inertia = inertia;
+                    layout.damping = j.damping;
                 }
                 Some((axis_1, centre_1)) => {
                     let d = centre - centre_1;
@@ -188,7 +192,9 @@ impl PinionLayout {
                     }
                     let off_row = (d - x * along).length();
                     let step = x - f64::from(k - 1) * layout.spacing;
-                    let reason = if axis.dot(axis_1) < 1.0 - 1e-9 {
+                    // Either sense: a reversed axis is a motor turning the other way
+                    // ([`motor_senses`]).
+                    let reason = if axis.dot(axis_1).abs() < 1.0 - 1e-9 {
                         Some("its axis must be parallel to pinion 1's".to_owned())
                     } else if off_row > 1e-9 || step.abs() > 1e-9 || layout.spacing <= 0.0 {
                         Some(format!(
@@ -196,9 +202,11 @@ impl PinionLayout {
                         ))
                     } else if (mass - layout.mass).abs() > 1e-9 * layout.mass
                         || (inertia - layout.inertia).abs() > 1e-9 * layout.inertia
+                        || (j.damping - layout.damping).abs() > 1e-9 * layout.damping
                     {
                         Some(format!(
-                            "mass {mass} kg and inertia {inertia} kg m^2 differ from pinion 1's; the gear subsystem takes identical pinions"
+                            "mass {mass} kg, inertia {inertia} kg m^2 and joint damping {} N m s/rad differ from pinion 1's; the gear subsystem takes identical pinions",
+                            j.damping
                         ))
                     } else {
                         None
@@ -230,6 +238,80 @@ impl PinionLayout {
         }
         Ok(layout)
     }
+}
+
+/// The sense of each pinion's motor, `pinion_k_joint` for k = 1.. in order: `+1` where the joint's
+/// axis is the mesh's turn axis, `-1` where it is reversed. A motor's torque acts about its
+/// joint's axis (URDF: the positive joint coordinate turns the child about `<axis>`), so a
+/// motor on a reversed joint turns its pinion, and pushes the carriage, the other way.
+///
+/// The mesh's turn axis is the one about which a pinion turns as it climbs the rack: `n x u`,
+/// with `u` the `carriage_guide` axis (up the rack) and `n` the unit normal from the rack's pitch
+/// line to the pinion's centre (`docs/urdf.md`, "Tree": the `rack` link's frame on the pitch
+/// line). Rolling without slip, the centre moves at `w x (-r n) = r (n x w)`, along `u` for
+/// `w = |w| (n x u)`. Every pinion's centre must lie `r` (the `<mimic>` multiplier of
+/// `carriage_guide`, the gear's pitch radius) from the pitch line, its axis along `n x u`: the
+/// mesh takes its centre distance and its plane from the gear, not from the file. Each failure
+/// names the joint.
+pub fn motor_senses(tree: &KinematicTree) -> Result<Vec<f64>, UrdfErrorKind> {
+    let not_a_rig = |name: &str, reason: String| UrdfErrorKind::NotARig {
+        element: "joint",
+        name: name.to_owned(),
+        reason,
+    };
+    let guide = tree
+        .joint(names::CARRIAGE_GUIDE)
+        .ok_or_else(|| not_a_rig(names::CARRIAGE_GUIDE, "missing".into()))?;
+    let g = &tree.joints[guide];
+    let r = g.mimic.map_or(0.0, |m| m.multiplier);
+    let poses = tree.zero_poses();
+    let u = (poses[g.parent] * g.origin).rotation * g.axis;
+    let rack = poses[g.parent].translation;
+    let mut senses = Vec::new();
+    for k in 1.. {
+        let Some(j) = tree.joint(&names::pinion_joint(k)) else {
+            break;
+        };
+        let j = &tree.joints[j];
+        let axis = (poses[j.parent] * j.origin).rotation * j.axis;
+        let d = poses[j.child].translation - rack;
+        let normal = d - d.dot(u) * u - d.dot(axis) * axis;
+        let distance = normal.length();
+        if (distance - r).abs() > 1e-9 * r.max(1.0) {
+            return Err(not_a_rig(
+                &j.name,
+                format!(
+                    "its pinion's centre is {distance} m from the rack's pitch line (the `{}` link's frame), not the pitch radius {r} m",
+                    names::RACK
+                ),
+            ));
+        }
+        let sense = axis.dot((normal / distance).cross(u));
+        if (sense.abs() - 1.0).abs() > 1e-9 {
+            return Err(not_a_rig(
+                &j.name,
+                "its axis must be at right angles to the carriage guide and to the rack's normal"
+                    .into(),
+            ));
+        }
+        senses.push(sense.signum());
+    }
+    Ok(senses)
+}
+
+/// How the gear subsystem's carriage starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CarriageStart {
+    /// The tangential force each engaged pinion carries at the start (N, up positive) and the
+    /// engaged count: the engaged pinions start on their loaded flank, deflected, the others
+    /// centred in the backlash; `None`: all centred.
+    pub preload: Option<(f64, u32)>,
+    /// The way the carriage will travel (+1 up, -1 down, 0 either): it starts at the rack's
+    /// other end (or mid-rack).
+    pub direction: f64,
+    /// The carriage's travel allowed from its start `[lower, upper]` (m), the guide joint's
+    /// `<limit>`: one-sided stops (`gear::rig::stop_velocity`).
+    pub stops: [f64; 2],
 }
 
 /// The gear subsystem of a prototype model, built once: the rig's spec, its subcycling and its
@@ -265,6 +347,8 @@ pub(crate) struct GearState {
     rig: RigState,
     /// Mean mesh force on each pinion along the rack over the last substep (N, up positive).
     pub mean_force: Vec<f64>,
+    /// Mean force of the carriage's stops on it over the last substep (N, up positive).
+    pub mean_stop_force: f64,
     /// Sum of [`GearState::mean_force`] over the substeps since the record's last sample, and
     /// their count: the record's mesh forces are their mean over the output interval
     /// ([`GearState::take_interval_force`]).
@@ -294,18 +378,13 @@ impl GearState {
 
 impl GearDrive {
     /// Builds the subsystem for string substep `h`: the pinions of `layout` (the URDF's) on a
-    /// carriage of mass `carriage_mass` (kg, pinions included). `preload`: the tangential force
-    /// each engaged pinion carries at the start (N, up positive) and the engaged count; the
-    /// engaged pinions start on their loaded flank, deflected, the others centred in the
-    /// backlash. `direction`: the way the carriage will travel (+1 up, -1 down, 0 either): it
-    /// starts at the rack's other end (or mid-rack).
+    /// carriage of mass `carriage_mass` (kg, pinions included), started as `start` says.
     pub fn new(
         p: &GearParams,
         layout: PinionLayout,
         carriage_mass: f64,
         h: f64,
-        preload: Option<(f64, u32)>,
-        direction: f64,
+        start: CarriageStart,
         settings: &Settings,
     ) -> Result<Self, PrototypeError> {
         let pinions = layout.pinions;
@@ -322,14 +401,21 @@ impl GearDrive {
             .max(1.0) as usize;
         let pitch = p.mesh.geometry.pitch();
         let spacing_pitches = layout.spacing / pitch;
+        let CarriageStart {
+            preload,
+            direction,
+            stops,
+        } = start;
         let mut spec = RigSpec {
             mesh: p.mesh.clone(),
             pinions: pinions as usize,
             spacing_pitches,
             pinion_mass: layout.mass,
             pinion_inertia: layout.inertia,
+            pinion_damping: layout.damping,
             carriage: Carriage::Free {
                 mass: carriage_mass,
+                stops,
             },
             substep: h / subcycles as f64,
             start_travel: 0.0,
@@ -343,12 +429,15 @@ impl GearDrive {
                 reason: "the rack is shorter than the row of pinions",
             });
         }
-        let start = match direction.partial_cmp(&0.0) {
-            Some(std::cmp::Ordering::Greater) => (lo / pitch).ceil(),
-            Some(std::cmp::Ordering::Less) => (hi / pitch).floor(),
+        // As far inside the meshing range as the start is inside the stops (the stop's
+        // clearance), so that the pinions mesh wherever the stops let the carriage go.
+        let inside = |stop: f64| if stop.is_finite() { stop.abs() } else { 0.0 };
+        let start_position = match direction.partial_cmp(&0.0) {
+            Some(std::cmp::Ordering::Greater) => ((lo + inside(stops[0])) / pitch).ceil(),
+            Some(std::cmp::Ordering::Less) => ((hi - inside(stops[1])) / pitch).floor(),
             _ => (0.5 * (lo + hi) / pitch).round(),
         };
-        spec.start_travel = start * pitch;
+        spec.start_travel = start_position * pitch;
         let mut start_angles = vec![0.0; pinions as usize];
         if let Some((force, engaged)) = preload {
             for (k, a) in start_angles.iter_mut().take(engaged as usize).enumerate() {
@@ -386,6 +475,7 @@ impl GearDrive {
         Ok(GearState {
             rig,
             mean_force: vec![0.0; self.planar.spec.pinions],
+            mean_stop_force: 0.0,
             interval_force: vec![0.0; self.planar.spec.pinions],
             interval_steps: 0,
         })
@@ -423,6 +513,7 @@ impl GearDrive {
             }
         }
         st.mean_force.fill(0.0);
+        st.mean_stop_force = 0.0;
         let [lo, hi] = self.planar.spec.meshing_range();
         for _ in 0..self.subcycles {
             let x = self.first_pinion_x(st);
@@ -434,10 +525,16 @@ impl GearDrive {
                     ),
                 });
             }
-            match &mut st.rig {
-                RigState::Rapier(r) => r.step()?,
-                RigState::Planar(p) => self.planar.step(p)?,
-            }
+            st.mean_stop_force += match &mut st.rig {
+                RigState::Rapier(r) => {
+                    r.step()?;
+                    r.stop_force
+                }
+                RigState::Planar(p) => {
+                    self.planar.step(p)?;
+                    p.stop_force
+                }
+            };
             for (m, l) in st.mean_force.iter_mut().zip(st.rig.loads()) {
                 *m += l.tangential_force;
             }
@@ -447,6 +544,7 @@ impl GearDrive {
         }
         let n = self.subcycles as f64;
         st.mean_force.iter_mut().for_each(|m| *m /= n);
+        st.mean_stop_force /= n;
         for (sum, m) in st.interval_force.iter_mut().zip(&st.mean_force) {
             *sum += m;
         }
@@ -571,8 +669,11 @@ mod tests {
             layout,
             40_000.0,
             1e-3,
-            Some((force, 5)),
-            direction,
+            CarriageStart {
+                preload: Some((force, 5)),
+                direction,
+                stops: [f64::NEG_INFINITY, f64::INFINITY],
+            },
             &settings,
         )
         .unwrap();

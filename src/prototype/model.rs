@@ -20,8 +20,8 @@ use std::path::{Path, PathBuf};
 use rapier3d_f64::prelude::*;
 
 use super::drawworks::{DrawworksDrive, Drum};
-use super::error::{PrototypeError, UrdfError};
-use super::gear_drive::{GearDrive, GearParams, PinionLayout};
+use super::error::{PrototypeError, UrdfError, UrdfErrorKind};
+use super::gear_drive::{CarriageStart, GearDrive, GearParams, PinionLayout, motor_senses};
 use super::settings::Settings;
 use super::string::StringElements;
 use super::torsion::{Torsion, TorsionParams};
@@ -170,12 +170,16 @@ pub struct PrototypeModel {
     pub(crate) pipe_top_mass: f64,
     /// Drag on node 0 (N s/m), for the hook load.
     pub(crate) pipe_top_drag: f64,
-    /// Carriage travel allowed from its start position, from the `carriage_guide` limits (m).
+    /// Carriage travel allowed from its start position, from the `carriage_guide` limits (m):
+    /// the carriage's stops (`step.rs`).
     pub(crate) travel: [f64; 2],
     /// z of each body at the start (m): the static equilibrium, or the zero configuration.
     pub(crate) start_z: Vec<f64>,
     /// The carriage is a kinematic body (the ideal drive or the gear subsystem moves it).
-    kinematic_carriage: bool,
+    pub(crate) kinematic_carriage: bool,
+    /// The sense of each pinion's motor, +1 or -1 (`gear_drive::motor_senses`, the URDF's joint
+    /// axes); empty without motors.
+    pub(crate) motor_senses: Vec<f64>,
     /// The gear subsystem of a compliant coupling, built preloaded by the forces at the start.
     pub(crate) gear: Option<GearDrive>,
     /// The string's torsion.
@@ -317,7 +321,7 @@ impl PrototypeParams {
         )?;
         positive("settings.pair_cache.roll", s.pair_cache.roll)?;
         positive("settings.pair_cache.approach", s.pair_cache.approach)?;
-        non_negative("settings.travel_slack", s.travel_slack)?;
+        non_negative("settings.stop_clearance", s.stop_clearance)?;
         for (name, v) in [
             ("torsion.top_drive_speed", self.torsion.top_drive_speed),
             ("torsion.bit_torque", self.torsion.bit_torque),
@@ -400,6 +404,13 @@ impl PrototypeModel {
                 });
             }
         }
+        let motor_senses = match params.drive {
+            Drive::Motors(_) => motor_senses(&rapier.tree).map_err(|kind| UrdfError {
+                file: file.to_owned(),
+                kind,
+            })?,
+            Drive::Prescribed | Drive::Drawworks(_) => Vec::new(),
+        };
         let s = &params.string;
         let elements = StringElements::of(s);
         let n = s.elements;
@@ -503,13 +514,39 @@ impl PrototypeModel {
         }
         for (k, j) in rapier.tree.joints.iter().enumerate() {
             let built = &rapier.joints[k];
-            if j.damping > 0.0 && built.realisation == JointRealisation::AxisLocked {
+            if j.friction > 0.0 {
+                return Err(UrdfError {
+                    file: file.to_owned(),
+                    kind: UrdfErrorKind::NotARig {
+                        element: "joint",
+                        name: j.name.clone(),
+                        reason: format!(
+                            "<dynamics friction=\"{}\"> is not modelled by the prototype yet; remove it (docs/urdf.md, \"Editing a rig's URDF\")",
+                            j.friction
+                        ),
+                    },
+                }
+                .into());
+            }
+            // A joint's damping on the degree of freedom that realises it: its own where it is
+            // axis-locked; where a rigid mimic eliminated it, reflected onto the driver as
+            // `c (dq/dq_d)^2` (Rayleigh's dissipation `1/2 c qdot^2` with `qdot = ratio qdot_d`,
+            // as the inertia is, `docs/urdf.md`), unless the gear subsystem carries the pinions
+            // (it damps their joints itself, `gear::rig`).
+            let (joint, damping) = match built.realisation {
+                JointRealisation::AxisLocked => (built, j.damping),
+                JointRealisation::Eliminated { driver, ratio } if params.gear.is_none() => {
+                    (&rapier.joints[driver], j.damping * ratio * ratio)
+                }
+                _ => continue,
+            };
+            if damping > 0.0 {
                 springs.push(AxialSpring {
-                    parent: index[&built.parent_body],
-                    child: index[&built.child_body],
+                    parent: index[&joint.parent_body],
+                    child: index[&joint.child_body],
                     rest: 0.0,
                     stiffness: 0.0,
-                    damping: j.damping,
+                    damping,
                 });
             }
         }
@@ -518,10 +555,19 @@ impl PrototypeModel {
             .limits
             .unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
         // The carriage starts at the rack end the operation moves away from (the dynamics do not
-        // depend on where along the rack it is): the travel allowed from the start.
+        // depend on where along the rack it is), `stop_clearance` inside the stop: the travel
+        // allowed from the start.
+        let c = params.settings.stop_clearance;
+        if c >= hi - lo {
+            return Err(PrototypeError::Parameter {
+                name: "settings.stop_clearance",
+                value: c,
+                reason: "must be shorter than the carriage_guide joint's travel (upper - lower)",
+            });
+        }
         let travel = match params.operation {
-            Some(Operation::Tripping { .. }) => [0.0, hi - lo],
-            Some(Operation::Drilling { .. } | Operation::ForceControl { .. }) => [lo - hi, 0.0],
+            Some(Operation::Tripping { .. }) => [-c, hi - lo - c],
+            Some(Operation::Drilling { .. } | Operation::ForceControl { .. }) => [lo - hi + c, c],
             None => [lo, hi],
         };
         let substep = params
@@ -603,6 +649,7 @@ impl PrototypeModel {
             travel,
             start_z,
             kinematic_carriage,
+            motor_senses,
             gear: None,
             torsion,
             params,
@@ -655,8 +702,11 @@ impl PrototypeModel {
             layout,
             self.bodies[self.carriage].mass,
             self.substep,
-            preload,
-            direction,
+            CarriageStart {
+                preload,
+                direction,
+                stops: self.travel,
+            },
             &self.params.settings,
         )
         .map(Some)

@@ -251,6 +251,7 @@ pub fn run_params(
             set
         }
     };
+    metrics.push(metrics::carriage_stop_force_max(&record));
     if let Some(spec) = &s.gear {
         parameters.extend([
             ("module", spec.module),

@@ -66,11 +66,11 @@ pub struct Settings {
     /// gave 2.5, 2.2 and 2.0 times the rigid wall time (`docs/gears.md`, "Cost in the
     /// prototype", change 2).
     pub pair_cache: CacheLimits,
-    /// Slack on the carriage's travel along the rack before a run is stopped as having left
-    /// the rack (m); default 1 cm. The derrick moves the rack, the mesh deflects and the
-    /// backlash lets the carriage settle below its start by up to a millimetre
-    /// (`docs/gears.md`, reference backlash 0.5 mm).
-    pub travel_slack: f64,
+    /// How far inside the guide's `<limit>` the carriage starts, from the stop the operation
+    /// moves away from (m); default 1 cm. The mesh deflects and the backlash lets the carriage
+    /// settle below its start by up to a millimetre (`docs/gears.md`, reference backlash 0.5 mm),
+    /// which a start on the stop would turn into contact with it.
+    pub stop_clearance: f64,
     /// Fixed-point passes of a preloaded pinion's start angle (`gear_drive`); default 3. The
     /// mesh is nearly invariant in `s - r theta`, so three passes leave under a nanometre of
     /// travel error (`docs/gears.md`, "In the prototype").
@@ -93,7 +93,7 @@ impl Default for Settings {
                 roll: 2.0e-3,
                 approach: 0.1e-3,
             },
-            travel_slack: 0.01,
+            stop_clearance: 0.01,
             preload_passes: 3,
             gear_rig: GearRig::Rapier,
         }

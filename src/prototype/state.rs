@@ -25,6 +25,9 @@ pub struct PrototypeState {
     pub(crate) velocity_error_integral: f64,
     /// Pinion force on the carriage in the last substep (N).
     pub(crate) pinion_force: f64,
+    /// Force of the carriage's stops (the guide's `<limit>`) on it in the last substep (N, up
+    /// positive; 0 off them).
+    pub(crate) stop_force: f64,
     /// The last command exceeded the motor limit.
     pub(crate) saturated: bool,
     /// Total time spent saturated (s).
@@ -57,6 +60,7 @@ impl PrototypeState {
             motor_torque: 0.0,
             velocity_error_integral: 0.0,
             pinion_force: 0.0,
+            stop_force: 0.0,
             saturated: false,
             saturated_time: 0.0,
             hook_load: 0.0,

@@ -32,6 +32,7 @@ use rapier3d_f64::glamx::DVec3;
 use super::error::PrototypeError;
 use super::model::{Drive, PrototypeModel, Start};
 use super::state::PrototypeState;
+use crate::gear::rig::stop_velocity;
 use crate::results::Record;
 use crate::results::channels::{GEAR_CHANNELS, prototype_channels};
 use crate::scenario::Operation;
@@ -138,6 +139,7 @@ impl PrototypeState {
                 };
                 let r = m.params.rig.pitch_radius;
                 let ne = f64::from(motors.engaged);
+                let engaged = motors.engaged as usize;
                 let t_cmd = command * r / ne;
                 st.saturated = t_cmd.abs() > motors.torque_max;
                 if st.saturated {
@@ -159,13 +161,19 @@ impl PrototypeState {
                     (Some(drive), Some(gear)) => {
                         // The gear subsystem moves the carriage (`gear_drive.rs`): it takes the
                         // other forces on the carriage and the rack frame's inertial force.
+                        // Each motor's torque about its joint's axis: `sense T` on the mesh.
                         let mut torques = vec![0.0; m.params.rig.pinions as usize];
-                        torques[..motors.engaged as usize].fill(st.motor_torque);
+                        for (t, sense) in torques.iter_mut().zip(&m.motor_senses).take(engaged) {
+                            *t = sense * st.motor_torque;
+                        }
                         drive.advance(gear, st.f[c] - m_c * st.a[m.rack], &torques)?;
                         st.pinion_force = gear.mean_force.iter().sum();
                     }
                     _ => {
-                        st.pinion_force = ne * st.motor_torque / r;
+                        // The engaged motors' senses summed: `N_e` with every axis as the
+                        // mesh's, two fewer for each reversed one.
+                        let net: f64 = m.motor_senses[..engaged].iter().sum();
+                        st.pinion_force = net * st.motor_torque / r;
                         st.f[c] += st.pinion_force;
                     }
                 }
@@ -188,6 +196,35 @@ impl PrototypeState {
                 st.f[c] += w;
                 st.f[m.rack] -= dw.hoist.derrick_load(w);
             }
+        }
+        st.stop_force = match &st.gear {
+            Some(gear) => gear.mean_stop_force,
+            None if m.kinematic_carriage => 0.0,
+            None => {
+                // The carriage's stops on the rack (the guide's `<limit>`), on the travel
+                // relative to the rack: an inelastic one-sided limit (`gear::rig::stop_velocity`)
+                // on the relative coordinate, whose mobility is `1/m_c + 1/m_rack` (the rack's
+                // term 0 on a rigid derrick).
+                let is_dynamic = |i: usize| bodies[m.bodies[i].handle].is_dynamic();
+                let (c, r) = (c, m.rack);
+                let inv_rack = if is_dynamic(r) {
+                    1.0 / m.bodies[r].mass
+                } else {
+                    0.0
+                };
+                let accel = |i: usize, inv: f64| st.f[i] * inv;
+                let s = (st.z[c] - st.z[r]) - (st.start_z[c] - st.start_z[r]);
+                let w = (st.v[c] - st.v[r]) + h * (accel(c, 1.0 / m_c) - accel(r, inv_rack));
+                stop_velocity(s, w, m.travel, h)
+                    .map_or(0.0, |target| (target - w) / (h * (1.0 / m_c + inv_rack)))
+            }
+        };
+        if st.gear.is_some() {
+            // The gear subsystem's stop acted on its carriage; its reaction is on the rack.
+            st.f[m.rack] -= st.stop_force;
+        } else {
+            st.f[c] += st.stop_force;
+            st.f[m.rack] -= st.stop_force;
         }
         for (i, b) in m.bodies.iter().enumerate() {
             let rb = &mut bodies[b.handle];
@@ -243,17 +280,19 @@ impl PrototypeState {
                 });
             }
         }
-        // Travel along the rack, with the slack of `Settings::travel_slack`.
-        let slack = m.params.settings.travel_slack;
-        let travel = (st.z[c] - st.z[m.rack]) - (st.start_z[c] - st.start_z[m.rack]);
-        if travel < m.travel[0] - slack || travel > m.travel[1] + slack {
-            return Err(PrototypeError::Unstable {
-                time: st.time,
-                reason: format!(
-                    "carriage at {travel} m left the rack travel [{}, {}] m",
-                    m.travel[0], m.travel[1]
-                ),
-            });
+        if m.params.drive == Drive::Prescribed {
+            // An ideal drive cannot be stopped: a reference motion through the guide's limit is
+            // an input the model cannot run.
+            let travel = reference(m.params.operation, st.time).0;
+            if travel < m.travel[0] || travel > m.travel[1] {
+                return Err(PrototypeError::Parameter {
+                    name: "carriage_guide limit",
+                    value: travel,
+                    reason: "the prescribed drive's reference motion takes the carriage past the \
+                             guide joint's <limit>; an ideal drive cannot be stopped (drive the rig \
+                             with its motors, or give the joint the travel)",
+                });
+            }
         }
         Ok(())
     }
@@ -356,6 +395,7 @@ impl PrototypeState {
             st.torsion.twist(),
             st.torsion.bit_rate(),
             st.torsion.top_torque,
+            st.stop_force,
         ]);
         if let (Some(drive), Some(g), Some(force)) = (&m.gear, &st.gear, &interval_force) {
             // Zeros at t = 0, before the gear subsystem's first substep (default loads).

@@ -51,10 +51,11 @@ pub fn prototype_channels() -> impl Iterator<Item = (&'static str, &'static str)
         .copied()
 }
 
-/// The prototype's channels beyond the analytical models' (after [`DRILLING_CHANNELS`]); the
-/// last three are the torsion's: the twist (top-drive angle minus bit angle), the bit's angular
-/// velocity and the torque the top drive exerts on the string (`torsion.rs`).
-pub const RIG_CHANNELS: [(&str, &str); 8] = [
+/// The prototype's channels beyond the analytical models' (after [`DRILLING_CHANNELS`]); three
+/// are the torsion's: the twist (top-drive angle minus bit angle), the bit's angular velocity
+/// and the torque the top drive exerts on the string (`torsion.rs`); the last is the force of the
+/// carriage's stops on it (the guide joint's `<limit>`, up positive, 0 off them).
+pub const RIG_CHANNELS: [(&str, &str); 9] = [
     ("motor_torque", "N m"),
     ("motor_saturated", "1"),
     ("derrick_deflection", "m"),
@@ -63,6 +64,7 @@ pub const RIG_CHANNELS: [(&str, &str); 8] = [
     ("string_twist", "rad"),
     ("bit_rotation_speed", "rad/s"),
     ("top_drive_torque", "N m"),
+    ("carriage_stop_force", "N"),
 ];
 
 /// Per-pinion channels of a compliant coupling, `{name}_{k}` for pinion k = 1..N: the mean

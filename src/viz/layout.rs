@@ -65,6 +65,7 @@ fn classify(base: &str) -> (&'static str, &'static str, bool) {
             ("loads", "hook load and pipe-top force", false)
         }
         "derrick_deflection" => ("loads", "derrick deflection", false),
+        "carriage_stop_force" => ("loads", "carriage stop force", false),
         "motor_torque" => ("motors", "motor torque", false),
         "motor_saturated" => ("motors", "motors at their torque limit", false),
         "string_twist" => ("torsion", "string twist", false),

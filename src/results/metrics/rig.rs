@@ -118,6 +118,15 @@ pub fn pipe_top_tension_steady(r: &Record) -> (&'static str, Metric) {
     )
 }
 
+/// The largest force of the carriage's stops on it (N), from channel `carriage_stop_force` (the
+/// guide joint's `<limit>`, an inelastic one-sided stop): 0 in a run that never reaches them.
+pub fn carriage_stop_force_max(r: &Record) -> (&'static str, Metric) {
+    (
+        "carriage_stop_force_max",
+        Metric::of(peak_abs(channel(r, "carriage_stop_force")), "N"),
+    )
+}
+
 /// Force-control metrics (000 "Discussion"), from channel `mesh_force_per_pinion` (the mean over the
 /// engaged pinions, up positive): the largest pull and push per pinion and the load reversals
 /// (sign changes outside a band of 1 % of the largest force,
