@@ -439,7 +439,7 @@ pub struct Models {
 }
 
 /// Checks a rig scenario's run of `duration` seconds on `models` against [`Bounds::FIXED`];
-/// the prototype at its largest fidelity (the derrick body, and the carriage and pinions of a
+/// the prototype at its largest fidelity (the mast's nodes, and the carriage and pinions of a
 /// compliant gear), the bound holding whichever `--fidelity` runs.
 pub fn guard_scenario(
     scenario: &Scenario,
@@ -711,8 +711,8 @@ pub fn analytical(s: &Scenario, duration: f64) -> Estimate {
 /// sqrt(k_e / m_e) = (2 n / L) sqrt(E A / w)`), the block on the rope at the crown
 /// (`omega h <= 0.1`) on a drawworks rig, the coupling step's bound where a `[gear]` meshes on
 /// a rack-and-pinion rig (`Settings::derrick_mesh_max_substep`, which the full fidelity's
-/// derrick spring and tooth contact need; an upper bound of the steps for the other
-/// fidelities), at most `simulation.time_step`: the rule of
+/// flexible mast and tooth contact need; an upper bound of the steps for the other
+/// fidelities), the flexible mast's `1 / omega_max`, at most `simulation.time_step`: the rule of
 /// `crate::prototype::scenario_run::params` at the full fidelity.
 pub fn prototype_substep(s: &Scenario) -> f64 {
     let settings = crate::prototype::settings::Settings::default();
@@ -725,10 +725,18 @@ pub fn prototype_substep(s: &Scenario) -> f64 {
     if s.gear.is_some() && s.rig.kind == RigKind::RackAndPinion {
         h = h.min(settings.derrick_mesh_max_substep);
     }
+    // The flexible mast's highest mode (`DerrickParams::omega_max`), as the full fidelity has it.
+    let sdof = crate::analytical::derrick::DerrickParams::of(&s.rig.derrick, s.simulation.gravity);
+    let mast = crate::prototype::urdf_gen::DerrickParams::with_structural_damping(
+        sdof.mass,
+        sdof.stiffness,
+        crate::prototype::urdf_gen::MAST_LINKS,
+    );
+    h = h.min(1.0 / mast.omega_max());
     s.simulation.time_step.map_or(h, |dt| dt.min(h))
 }
 
-/// The prototype run of `s`: `n + 1` pipe nodes, the top drive, the derrick and, with a
+/// The prototype run of `s`: `n + 1` pipe nodes, the top drive, the flexible mast's nodes and, with a
 /// `[gear]` table on a rack-and-pinion rig, the carriage and the pinions; `round(duration / h)`
 /// substeps. It samples every `k = max(1, round(1 / (rate h)))` substeps, at most
 /// `min(steps, 1.5 duration rate) + 1` samples (`k = 1` samples every step, and for `k >= 2`
@@ -738,7 +746,9 @@ pub fn prototype(s: &Scenario, duration: f64) -> Estimate {
     let h = prototype_substep(s);
     let gear = s.gear.is_some() && s.rig.kind == RigKind::RackAndPinion;
     let pinions = f64::from(s.rig.pinions);
-    let bodies = s.drillstring.elements as f64 + 3.0 + if gear { pinions + 1.0 } else { 0.0 };
+    let mast = crate::prototype::urdf_gen::MAST_LINKS as f64;
+    let bodies =
+        s.drillstring.elements as f64 + 2.0 + mast + if gear { pinions + 1.0 } else { 0.0 };
     let steps = (duration / h).round();
     let channels = prototype_channels().count() as f64
         + if gear {

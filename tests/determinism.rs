@@ -1,5 +1,5 @@
 //! Determinism: the same scenario run twice gives bit-identical CSV, for the analytical chain
-//! and for the full-fidelity prototype (derrick spring, motors, tooth contact through parry
+//! and for the full-fidelity prototype (flexible mast, motors, tooth contact through parry
 //! queries and the pair cache). A user comparing two runs of a design must see only the
 //! design's difference.
 

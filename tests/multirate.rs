@@ -35,7 +35,7 @@
 //!   (`prototype::gear_drive::GearState::take_interval_force`), a window the steps do not change;
 //!   a sample of the last substep alone averaged the mesh's ringing over the substep being
 //!   halved, and `load_sharing_min` read 0.996, 0.764, 0.000 and 0.717 at 1, 1/2, 1/4 and 1/8 ms.
-//! - The substep is the default run's: 0.5 ms where the derrick spring and a compliant mesh are
+//! - The substep is the default run's: 0.5 ms where the flexible mast and a compliant mesh are
 //!   both in the run (`Settings::derrick_mesh_max_substep`, set from this test: at 1 ms the full
 //!   tripping case moved by 0.9 % on its peak and 0.8 % on its time to steady velocity), else the
 //!   string's rule bounded by 1 ms.

@@ -316,11 +316,11 @@ fn push_down_reaches_the_force_balance_rate_of_penetration() {
     approx::assert_relative_eq!(last(&r, "pinion_force"), f_p, max_relative = 1e-9);
 }
 
-/// With the rigid coupling the derrick spring does not move the carriage (`docs/prototype.md`,
+/// With the rigid coupling the flexible mast does not move the carriage (`docs/prototype.md`,
 /// "Rigid coupling on the motors"): the motors are force sources on pinions whose reflected
 /// inertia rides on the carriage's own travel, and the velocity loop reads the carriage's own
 /// velocity, so the rack's motion never enters the carriage's equation and the
-/// string's motion is the same with the derrick rigid or on its spring. `tripping_out.toml` at
+/// string's motion is the same with the derrick rigid or flexible. `tripping_out.toml` at
 /// n = 10 with the motors: the BHA's velocity agrees at every sample to 1e-9 m/s (round-off in
 /// the accumulated positions; the derrick itself moves by millimetres), and the derrick does move.
 #[test]

@@ -140,9 +140,9 @@ fn every_link_has_mass_and_geometry() {
     let rig = RigParams {
         derrick: Some(rackdrill::prototype::urdf_gen::DerrickParams {
             mass: 30_000.0,
-            weight_mass: 45_000.0,
             stiffness: 1e9,
             damping: 1e6,
+            links: 6,
         }),
         ..RigParams::reference()
     };

@@ -45,58 +45,62 @@ fn prototype_matches_the_analytical_chain_on_tripping_metrics() {
     }
 }
 
-/// The prototype's derrick body against the ODE it integrates (000 §2.1's SDOF): a check of the
-/// integration, not a validation of 2.1 (the body is 2.1's model; `docs/validation.md`, "The
-/// derrick case"). `tripping_out.toml` at n = 10 with the derrick spring, the motors and the
-/// rigid coupling, the carriage held (no operation), the string hanging in static equilibrium;
-/// the derrick released at rest from its unloaded position carries the pinion reaction, the
-/// constant `F = m_t g + W_string` (buoyed): `m_d/3 y'' + k_d y = m_d g/2 + F`, so
-/// `y = y_s (1 - cos w t)`, `y_s = (m_d g/2 + F)/k_d`, `w = sqrt(3 k_d/m_d)`.
+/// The prototype's mast (`DerrickParams`: N = 4 lumped nodes on axial beam elements, assembled
+/// from the URDF's mast links) against the closed forms of the chain it is and of the bar it
+/// discretises. `tripping_out.toml` at n = 10 with the flexible derrick, the motors and the rigid
+/// coupling, the carriage held (no operation), the string hanging in static equilibrium; the mast
+/// released at rest from its unloaded position carries its weight and the pinion reaction, the
+/// constant `F = m_t g + W_string` (buoyed):
+/// - the top node oscillates about the static deflection `y_s = m_d g/(2 k_d) + F h/(L k_d)`,
+///   `h` the height where the rack meets the mast at the carriage (the lumped chain's top
+///   deflection under its lumped weights and the split load is the bar's exactly, 000 §2.1);
+/// - at the lumped fixed-free chain's first mode, `2 N sqrt(k_d/m_d) sin(pi/4N) / 2 pi`;
+/// - which is the exact bar's `(1/4) sqrt(k_d/m_d) ... = c / 4L` to within the discretisation
+///   bound `1 - sin(x)/x`, `x = pi/4N` (0.64 %), plus the integration bound below.
 ///
-/// Bounds, set from the integrator: over 20 periods sampled every substep, symplectic Euler's
-/// frequency error `(w h)^2/24` is 5.5e-4 at `h` = 1 ms (`w h` = 0.115): 1e-3 on the
-/// zero-crossing frequency; the mean of `y_s (1 - cos w t)` misses `y_s` by the unfinished part
-/// of a period, the phase drift over 20 periods (`20 2 pi 5.5e-4` = 0.07 rad) plus a sample
-/// (`2 pi / 55`), at most `(0.07 + 0.11) / (2 pi 20)` = 1.5e-3: 2e-3.
+/// Bounds: symplectic Euler's frequency error `(w h)^2/24` is 4.5e-4 at `h` = 1 ms (`w h` =
+/// 0.104); the released shape also excites the chain's higher modes (the second at a ninth of the
+/// first's amplitude at the top, the linear shape's `1/(2j - 1)^2`), which add no crossing but
+/// shift one by up to `(1/9) / (2 pi f)` = 1.1 ms, so the first and last crossings bias the mean
+/// period by up to 2.2 ms over the window: 3.6e-4 over 100 periods (a first run over 20 periods
+/// measured +1.8e-3, this bias, and was lengthened). Together 1e-3 on the zero-crossing
+/// frequency; the mean misses `y_s` by the unfinished part of a period, at most 2e-3.
 #[test]
-fn derrick_body_follows_its_sdof_ode() {
+fn the_mast_vibrates_at_its_chains_first_mode() {
     use rackdrill::analytical::chain::ChainParams;
     use rackdrill::analytical::derrick::DerrickParams;
-    use rackdrill::results::signal;
-    use rackdrill::scenario::GearCoupling;
+    use rackdrill::prototype::urdf_gen::MAST_LINKS;
     let s = scenario(10);
     let d = DerrickParams::of(&s.rig.derrick, s.simulation.gravity);
-    let fidelity = Fidelity {
-        flexible_derrick: true,
-        motors: true,
-        coupling: Some(GearCoupling::Rigid),
-    };
-    let mut params = prototype::scenario_run::params(&s, fidelity).unwrap();
-    params.operation = None;
-    let model = prototype::model::PrototypeModel::new(params).unwrap();
-    let mut state = prototype::state::PrototypeState::new(&model);
-    state.release_derrick(&model).unwrap();
-    let period = 1.0 / d.frequency();
-    let record = state
-        .run(&model, 20.0 * period, 1.0 / model.substep())
-        .unwrap();
-    let x: Vec<f64> = record
-        .get("derrick_deflection")
-        .unwrap()
-        .iter()
-        .map(|v| -v)
-        .collect();
-    let mean = x.iter().sum::<f64>() / x.len() as f64;
-    let freq = signal::frequency_zero_crossings(&record.time, &x, 0.0).unwrap();
+    let n = MAST_LINKS as f64;
+    let rate = (d.stiffness / d.mass).sqrt();
+    let x = std::f64::consts::PI / (4.0 * n);
+    let chain = 2.0 * n * rate * x.sin() / std::f64::consts::TAU;
+    let bar = rate / 4.0;
+    let (record, freq) = prototype::scenario_run::mast_release(&s, 100.0).unwrap();
+    let y = record.get("derrick_deflection").unwrap();
+    let mean = -y.iter().sum::<f64>() / y.len() as f64;
     let load = s.rig.top_drive_mass * s.simulation.gravity + ChainParams::of(&s).buoyed_weight();
-    let y_s = d.loaded_static_deflection(load);
+    // The load enters at the held carriage's pinion row (mid-rack plus half the row), where the
+    // rack meets the mast: the bar's top deflects by `F h / (L k_d)` under it (and the lumped
+    // chain's too, the load split between the element's nodes by its shape functions).
+    let rig = prototype::scenario_run::params(&s, Fidelity::VERIFICATION)
+        .unwrap()
+        .rig;
+    let height = rig.rack_length / 2.0 + f64::from(rig.pinions - 1) / 2.0 * rig.pinion_spacing;
+    let y_s = d.static_deflection() + load * height / (rig.rack_length * d.stiffness);
+    eprintln!("mean {mean} m against {y_s} m; frequency {freq} Hz, chain {chain} Hz, bar {bar} Hz");
     assert!(
         (mean - y_s).abs() <= 2e-3 * y_s,
         "mean deflection {mean} against {y_s}"
     );
     assert!(
-        (freq - d.frequency()).abs() <= 1e-3 * d.frequency(),
-        "frequency {freq} against {}",
-        d.frequency()
+        (freq - chain).abs() <= 1e-3 * chain,
+        "frequency {freq} against the chain's {chain}"
+    );
+    let bound = 1.0 - x.sin() / x + 1e-3;
+    assert!(
+        (freq / bar - 1.0).abs() <= bound,
+        "frequency {freq} against the bar's {bar}, bound {bound}"
     );
 }

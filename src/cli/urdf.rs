@@ -18,7 +18,8 @@ use crate::scenario::shipped as shipped_scenario;
 pub struct UrdfArgs {
     /// Scenario TOML file [default: assets/scenarios/tripping_out.toml].
     scenario: Option<PathBuf>,
-    /// Put the derrick on its 2.1 spring (a prismatic `derrick_base`) instead of fixing it.
+    /// The flexible mast (its nodes on prismatic joints from `derrick_base` up) instead of fixing
+    /// the derrick to the world.
     #[arg(long)]
     flexible_derrick: bool,
     /// Write `rig.urdf` and the meshes it names (`meshes/pinion.obj`, `meshes/rack.obj`) into

@@ -13,10 +13,11 @@
 //!
 //! Coupling over one string substep (first order in `h`, like the force elements): the gear
 //! subsystem takes the force of the string, gravity and fluid on the carriage `F_c` from the
-//! start of the substep, the inertial force `-m a_rack` of the rack frame (derrick
-//! flexibility), and the motor torques; the string sees the carriage where the gear subsystem
-//! put it (`z_c = z_rack + s`, a kinematic body); the rack takes the mean mesh force over the
-//! subcycles (the impulse the mesh transmitted, divided by `h`).
+//! start of the substep, the rack's motion where it meshes (the mast's flexibility: its
+//! acceleration evaluated at every subcycle from its balance, [`RackMotion`]), and the motor
+//! torques; the string sees the carriage where the gear subsystem put it (`z_c = z_rack + s`,
+//! a kinematic body); the rack takes the mean mesh force over the subcycles (the impulse the
+//! mesh transmitted, divided by `h`).
 
 use rapier3d_f64::glamx::{DMat3, DVec3};
 
@@ -333,11 +334,35 @@ enum RigState {
     Planar(PlanarState),
 }
 
+/// The rack's motion where the carriage meshes, for [`GearDrive::advance`]: its acceleration
+/// `a_r = accel - mobility F` under the reaction `F` of the carriage's mesh and stops (N, up
+/// positive on the carriage), and the carriage's mass `M` (kg, pinions included) that its
+/// inertial force `-M a_r` acts on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RackMotion {
+    /// The rack's acceleration without the reaction (m/s^2): the forces on the mast's nodes
+    /// there over their masses, weighted by the rail (`PrototypeModel::rail`).
+    pub accel: f64,
+    /// The rack's acceleration per newton of reaction (1/kg): `sum_k w_k^2 / m_k`; 0 on a rigid
+    /// derrick.
+    pub mobility: f64,
+    /// The carriage's mass M (kg).
+    pub mass: f64,
+}
+
 impl RigState {
     fn loads(&self) -> &[MeshLoad] {
         match self {
             RigState::Rapier(r) => &r.loads,
             RigState::Planar(p) => &p.loads,
+        }
+    }
+
+    /// The stops' force on the carriage in the last subcycle (N).
+    fn stop_force(&self) -> f64 {
+        match self {
+            RigState::Rapier(r) => r.stop_force,
+            RigState::Planar(p) => p.stop_force,
         }
     }
 }
@@ -465,12 +490,20 @@ impl GearDrive {
     }
 
     fn start(&self) -> Result<GearState, PrototypeError> {
+        // The start's loads evaluated: the reaction the first subcycle's rack motion takes
+        // ([`GearDrive::advance`]) is the preloaded mesh's.
         let rig = match self.rig {
-            GearRig::Planar => RigState::Planar(self.planar.initial_state(&self.start_angles)?),
-            GearRig::Rapier => RigState::Rapier(Box::new(
-                RapierRig::with_angles(self.planar.spec.clone(), &self.start_angles)?
-                    .with_cache(self.cache),
-            )),
+            GearRig::Planar => {
+                let mut state = self.planar.initial_state(&self.start_angles)?;
+                self.planar.evaluate_meshes(&mut state);
+                RigState::Planar(state)
+            }
+            GearRig::Rapier => {
+                let mut rig = RapierRig::with_angles(self.planar.spec.clone(), &self.start_angles)?
+                    .with_cache(self.cache);
+                rig.evaluate_meshes();
+                RigState::Rapier(Box::new(rig))
+            }
         };
         Ok(GearState {
             rig,
@@ -492,30 +525,45 @@ impl GearDrive {
     }
 
     /// Advances `st` one string substep under the carriage force `force` (N, up positive, the
-    /// pinions' weight included) and the motor torque on each pinion `torques` (N m): the
-    /// subcycles of the rig's step, and the mean mesh force over them.
+    /// pinions' weight included), the rack's motion `rack` and the motor torque on each pinion
+    /// `torques` (N m): the subcycles of the rig's step, and the mean mesh force over them.
+    ///
+    /// The rig's carriage coordinate is its travel relative to the rack, so the carriage (of
+    /// mass `M`, pinions included) takes the inertial force `-M a_r` of the rack where it meshes.
+    /// The rack's acceleration is evaluated at every subcycle from its own balance,
+    /// `a_r = A - mu F`, with the reaction `F` (the mesh and stop forces on the carriage) of the
+    /// subcycle before: where the rack's point is light against the mesh (a mast node), taking
+    /// `a_r` once per string substep made the mesh's coupling to it explicit at the string step,
+    /// unconverged in it (`docs/prototype.md`, "The mast").
     ///
     /// Source: `docs/gears.md`, "In the prototype" (multirate coupling, first order in `h`).
     pub fn advance(
         &self,
         st: &mut GearState,
         force: f64,
+        rack: RackMotion,
         torques: &[f64],
     ) -> Result<(), PrototypeError> {
         match &mut st.rig {
-            RigState::Rapier(r) => {
-                r.carriage_force = force;
-                r.torques.copy_from_slice(torques);
-            }
-            RigState::Planar(p) => {
-                p.carriage_force = force;
-                p.torques.copy_from_slice(torques);
-            }
+            RigState::Rapier(r) => r.torques.copy_from_slice(torques),
+            RigState::Planar(p) => p.torques.copy_from_slice(torques),
         }
         st.mean_force.fill(0.0);
         st.mean_stop_force = 0.0;
         let [lo, hi] = self.planar.spec.meshing_range();
         for _ in 0..self.subcycles {
+            let reaction: f64 = st
+                .rig
+                .loads()
+                .iter()
+                .map(|l| l.tangential_force)
+                .sum::<f64>()
+                + st.rig.stop_force();
+            let carriage_force = force - rack.mass * (rack.accel - rack.mobility * reaction);
+            match &mut st.rig {
+                RigState::Rapier(r) => r.carriage_force = carriage_force,
+                RigState::Planar(p) => p.carriage_force = carriage_force,
+            }
             let x = self.first_pinion_x(st);
             if x < lo || x > hi {
                 return Err(PrototypeError::Unstable {
@@ -697,7 +745,12 @@ mod tests {
         let mut torques = [0.0; 8];
         torques[..5].fill(force * r);
         for _ in 0..100 {
-            d.advance(&mut st, -5.0 * force, &torques).unwrap();
+            let fixed = RackMotion {
+                accel: 0.0,
+                mobility: 0.0,
+                mass: 0.0,
+            };
+            d.advance(&mut st, -5.0 * force, fixed, &torques).unwrap();
         }
         // A residual torque of 1e-4 F r (the static solution's tolerance above) turns a
         // pinion by at most 1e-4 F r t / J in t = 0.1 s.

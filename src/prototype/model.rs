@@ -25,7 +25,7 @@ use super::gear_drive::{CarriageStart, GearDrive, GearParams, PinionLayout, moto
 use super::settings::Settings;
 use super::string::StringElements;
 use super::torsion::{Torsion, TorsionParams};
-use super::urdf_gen::{DerrickParams, RigParams, names, reference_drillstring, rig_urdf};
+use super::urdf_gen::{RigParams, names, reference_drillstring, rig_urdf};
 use super::urdf_loader::{JointRealisation, KinematicTree, MimicMode, build_rapier, parse_str};
 use crate::analytical::driven::VelocityLoop;
 use crate::scenario::{Drillstring, Operation, TopConnection};
@@ -177,6 +177,12 @@ pub struct PrototypeModel {
     pub(crate) start_z: Vec<f64>,
     /// The carriage is a kinematic body (the ideal drive or the gear subsystem moves it).
     pub(crate) kinematic_carriage: bool,
+    /// Body indices of the mast's nodes from the base up, the top node (the rack's body) last;
+    /// empty for a rigid derrick.
+    pub(crate) mast: Vec<usize>,
+    /// Height along the mast of the pinion row's centre at the start (m): where the pinions'
+    /// reaction enters the mast through the rack ([`PrototypeModel::rail`]).
+    pub(crate) rail_start: f64,
     /// The sense of each pinion's motor, +1 or -1 (`gear_drive::motor_senses`, the URDF's joint
     /// axes); empty without motors.
     pub(crate) motor_senses: Vec<f64>,
@@ -464,11 +470,6 @@ impl PrototypeModel {
                 bodies[index[&rapier.link_body[l]]].weight_mass += i.mass;
             }
         }
-        // The derrick's distributed weight acts on its coordinate with m_d g / 2 against the
-        // inertia m_d / 3 of its URDF link (000 §2.1).
-        if let Some(d) = params.rig.derrick {
-            bodies[rack].weight_mass += d.weight_mass - d.mass;
-        }
         // Fluid on the pipe nodes and the BHA: submerged steel, lumped drag c' l_k.
         for (k, &b) in node_body.iter().enumerate() {
             // The top lump m_p1 is not pipe steel in the mud (as in the analytical chain).
@@ -500,17 +501,31 @@ impl PrototypeModel {
                 damping,
             });
         }
-        if let Some(DerrickParams {
-            stiffness, damping, ..
-        }) = params.rig.derrick
-        {
-            springs.push(AxialSpring {
-                parent: ground,
-                child: rack,
-                rest: rest(ground, rack, &bodies),
-                stiffness,
-                damping,
-            });
+        // The mast's beam elements (`DerrickParams`): node k-1 to node k, from the ground to the
+        // top node, which carries the rack.
+        let mast: Vec<usize> = match params.rig.derrick {
+            None => Vec::new(),
+            Some(d) => (1..=d.links)
+                .map(|k| {
+                    if k == d.links {
+                        Ok(rack)
+                    } else {
+                        body_of(&names::mast_node(k))
+                    }
+                })
+                .collect::<Result<_, _>>()?,
+        };
+        if let Some(d) = params.rig.derrick {
+            for (k, &node) in mast.iter().enumerate() {
+                let below = if k == 0 { ground } else { mast[k - 1] };
+                springs.push(AxialSpring {
+                    parent: below,
+                    child: node,
+                    rest: rest(below, node, &bodies),
+                    stiffness: d.element_stiffness(),
+                    damping: d.damping,
+                });
+            }
         }
         for (k, j) in rapier.tree.joints.iter().enumerate() {
             let built = &rapier.joints[k];
@@ -570,6 +585,25 @@ impl PrototypeModel {
             Some(Operation::Drilling { .. } | Operation::ForceControl { .. }) => [lo - hi + c, c],
             None => [lo, hi],
         };
+        // Where along the rack the carriage starts: its frame's zero-configuration height moved
+        // to the start the travel implies, plus the pinion row's centre above that frame.
+        let poses = rapier.tree.zero_poses();
+        let start_offset = match params.operation {
+            Some(Operation::Tripping { .. }) => lo + c,
+            Some(Operation::Drilling { .. } | Operation::ForceControl { .. }) => hi - c,
+            None => 0.0,
+        };
+        let pinion_heights: Vec<f64> = (1..)
+            .map_while(|k| rapier.tree.link(&names::pinion(k)))
+            .map(|l| poses[l].translation.z)
+            .collect();
+        let carriage_z0 = poses[link(names::CARRIAGE)?].translation.z;
+        let row_centre = if pinion_heights.is_empty() {
+            carriage_z0
+        } else {
+            pinion_heights.iter().sum::<f64>() / pinion_heights.len() as f64
+        };
+        let rail_start = row_centre + start_offset;
         let substep = params
             .settings
             .string_substep(&elements, params.element_damping);
@@ -599,17 +633,47 @@ impl PrototypeModel {
                 below -= buoyed(&bodies[sp.child]);
             }
             if let Some(d) = params.rig.derrick {
-                // The derrick spring carries everything on the rack, its own body included:
-                // every body but the ground sits lower by `sum buoyed / k_d` (000 §2.1, the
-                // static deflection).
-                let load: f64 = (0..bodies.len())
-                    .filter(|&i| i != ground)
+                // Mast element k carries everything on the rack and the nodes from k up: node k
+                // sits lower by `sum_{j <= k} C_j / k_e`, and every body on the rack by the top
+                // node's drop (the static deflection of the bar under its weight and the rig's
+                // load; with N elements the top's is `(m_d g / 2 + F) / k_d`, 000 §2.1's).
+                let on_rack: f64 = (0..bodies.len())
+                    .filter(|i| *i != ground && !mast.contains(i))
                     .map(|i| buoyed(&bodies[i]))
                     .sum();
-                let drop = load / d.stiffness;
+                // The rig's load enters at the rail (`rail`), shared by the two nodes of the
+                // element there; mast element k carries the nodes' weights and shares from k up.
+                let share = |node: usize| {
+                    rail_weights(&mast, rail_start, params.rig.rack_length)
+                        .iter()
+                        .filter(|(n, _)| *n == Some(node))
+                        .map(|(_, w)| w)
+                        .sum::<f64>()
+                };
+                let mut drops = Vec::with_capacity(mast.len());
+                let mut drop = 0.0;
+                for k in 0..mast.len() {
+                    let carried: f64 = mast[k..]
+                        .iter()
+                        .map(|&i| buoyed(&bodies[i]) + on_rack * share(i))
+                        .sum();
+                    drop += carried / d.element_stiffness();
+                    drops.push(drop);
+                }
+                let rail_drop: f64 = rail_weights(&mast, rail_start, params.rig.rack_length)
+                    .iter()
+                    .filter_map(|(n, w)| {
+                        n.map(|n| {
+                            w * drops[mast.iter().position(|&m| m == n).expect("a mast node")]
+                        })
+                    })
+                    .sum();
                 for (i, z) in start_z.iter_mut().enumerate() {
-                    if i != ground {
-                        *z -= drop;
+                    if let Some(k) = mast.iter().position(|&m| m == i) {
+                        *z -= drops[k];
+                    } else if i != ground {
+                        // Everything on the rack but the mast: carried at the rail.
+                        *z -= rail_drop;
                     }
                 }
             }
@@ -649,6 +713,8 @@ impl PrototypeModel {
             travel,
             start_z,
             kinematic_carriage,
+            mast,
+            rail_start,
             motor_senses,
             gear: None,
             torsion,
@@ -718,7 +784,7 @@ impl PrototypeModel {
     /// tension of the element under the pipe top (N), the hook load's main term.
     ///
     /// Sources: 000 Table 1 (buoyancy), 000 §2.2 (drag `C_p`, `C_b`, element springs `EA/dl`), 000
-    /// §2.1 (derrick spring).
+    /// §2.1 (the mast's elements, `n_legs E A / L` over N links).
     pub(crate) fn axial_forces(&self, z: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
         let g = self.params.gravity;
         let (rho_mud, rho_steel) = (
@@ -780,6 +846,42 @@ impl PrototypeModel {
         self.bodies.len()
     }
 
+    /// Where the rack meets the mast for the carriage at `travel` (m, from its start): the mast
+    /// nodes of the element at the pinion row's height and their weights ([`rail_weights`]).
+    pub(crate) fn rail(&self, travel: f64) -> [(Option<usize>, f64); 2] {
+        if self.mast.is_empty() {
+            return [(Some(self.rack), 1.0), (None, 0.0)];
+        }
+        rail_weights(
+            &self.mast,
+            self.rail_start + travel,
+            self.params.rig.rack_length,
+        )
+    }
+
+    /// The lowest natural angular frequency of the assembled mast with a mass `tip` (kg) fixed
+    /// to its top node (rad/s): the fixed-free chain of its nodes' masses and its elements'
+    /// springs as the model holds them (`lumped_chain::fundamental_mode`); `None` for a rigid
+    /// derrick. The carriage braked at the top of the mast is such a mass.
+    pub fn mast_mode(&self, tip: f64) -> Option<f64> {
+        if self.mast.is_empty() {
+            return None;
+        }
+        let k: Vec<f64> = self
+            .mast
+            .iter()
+            .map(|&node| {
+                self.springs
+                    .iter()
+                    .find(|s| s.child == node)
+                    .map_or(0.0, |s| s.stiffness)
+            })
+            .collect();
+        let mut m: Vec<f64> = self.mast.iter().map(|&i| self.bodies[i].mass).collect();
+        *m.last_mut().expect("a mast node") += tip;
+        Some(super::lumped_chain::fundamental_mode(&k, &m).0)
+    }
+
     /// Engaged motors (all pinions for the ideal drive).
     pub fn engaged(&self) -> u32 {
         match self.params.drive {
@@ -788,6 +890,23 @@ impl PrototypeModel {
             Drive::Drawworks(_) => 0,
         }
     }
+}
+
+/// The rack fixed along the mast (`docs/prototype.md`, "The mast"): a point at `height` (m) on a
+/// mast of `mast.len()` equal elements over `length` (m) moves with the element holding it, by
+/// its linear shape functions, `u = (1 - xi) u_k + xi u_{k+1}` with `xi` the point's place along
+/// the element, and a force there loads the two nodes with the same weights (virtual work).
+/// Node 0 is the ground (`None`); a height outside the mast is clamped to it.
+///
+/// Source: the two-node bar element's shape functions (the mast's elements are bars, 000 §2.1's
+/// legs in parallel).
+pub(crate) fn rail_weights(mast: &[usize], height: f64, length: f64) -> [(Option<usize>, f64); 2] {
+    let n = mast.len();
+    let x = (height / length * n as f64).clamp(0.0, n as f64);
+    let k = (x.floor() as usize).min(n - 1);
+    let xi = x - k as f64;
+    let node = |j: usize| if j == 0 { None } else { Some(mast[j - 1]) };
+    [(node(k), 1.0 - xi), (node(k + 1), xi)]
 }
 
 impl MudParams {

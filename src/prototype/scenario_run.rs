@@ -26,7 +26,7 @@ use super::settings::Settings;
 use super::state::PrototypeState;
 use super::string::StringElements;
 use super::torsion::TorsionParams;
-use super::urdf_gen::{DerrickParams, RigParams, SPACING_PITCHES};
+use super::urdf_gen::{DerrickParams, MAST_LINKS, RigParams, SPACING_PITCHES};
 use crate::analytical::chain::ChainParams;
 use crate::analytical::derrick::DerrickParams as DerrickSdof;
 use crate::analytical::drawworks::drum_loop;
@@ -39,7 +39,8 @@ use crate::scenario::{GearCoupling, Operation, RigKind, Scenario, StringProperti
 /// Fidelity choices the scenario does not make.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Fidelity {
-    /// Derrick on its 000 §2.1 spring (`m_d/3`, `k_d`) instead of rigid.
+    /// The mast as a structure (`urdf_gen::DerrickParams`: N lumped links on axial beam
+    /// elements with the legs' section, 000 §2.1's `k_d` and `m_d`) instead of rigid.
     pub flexible_derrick: bool,
     /// Hydraulic motors with lag and limit (velocity control) instead of the ideal drive.
     pub motors: bool,
@@ -56,7 +57,7 @@ impl Fidelity {
         coupling: Some(GearCoupling::Rigid),
     };
 
-    /// Everything the prototype has: the 000 §2.1 derrick spring, the hydraulic motors with their
+    /// Everything the prototype has: the flexible mast, the hydraulic motors with their
     /// lag, limit and velocity loop, and tooth contact where the scenario has a gear
     /// (validation of the seed's simplifications).
     pub const FULL: Self = Self {
@@ -76,7 +77,7 @@ impl Fidelity {
         coupling: Some(GearCoupling::ToothContact),
     };
 
-    /// The scenario's own choices with the motors, the derrick spring and its coupling.
+    /// The scenario's own choices with the motors, the flexible mast and its coupling.
     pub const SCENARIO: Self = Self {
         flexible_derrick: true,
         motors: true,
@@ -106,12 +107,7 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
     let props = StringProperties::of(s);
     let derrick = fidelity.flexible_derrick.then(|| {
         let sdof = DerrickSdof::of(&s.rig.derrick, s.simulation.gravity);
-        DerrickParams {
-            mass: sdof.mass / 3.0,
-            weight_mass: sdof.mass / 2.0,
-            stiffness: sdof.stiffness,
-            damping: 0.0,
-        }
+        DerrickParams::with_structural_damping(sdof.mass, sdof.stiffness, MAST_LINKS)
     });
     let operation = s.operation;
     let drawworks = s
@@ -154,6 +150,9 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
         let m = s.rig.top_drive_mass + d.block_mass;
         substep.min(0.1 / (h.stiffness(h.crown_height) / m).sqrt())
     });
+    // The mast's highest mode (`DerrickParams::omega_max`), as the string's
+    // (`Settings::substep_for`).
+    let substep = derrick.map_or(substep, |d| substep.min(1.0 / d.omega_max()));
     // The derrick moving the rack under a compliant mesh: the coupling step's bound
     // (`Settings::derrick_mesh_max_substep`).
     let substep = if derrick.is_some() && gear.is_some() {
@@ -197,6 +196,50 @@ pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, Proto
 /// ([`Fidelity::VERIFICATION`]).
 pub fn build(s: &Scenario) -> Result<PrototypeModel, PrototypeError> {
     PrototypeModel::new(params(s, Fidelity::VERIFICATION)?)
+}
+
+/// The mast's free vibration (`docs/validation.md`, "The derrick case"): the scenario's rig with
+/// the flexible derrick on the motors and the rigid coupling, the carriage held by its velocity
+/// loop (no operation, so the mast carries the constant pinion reaction, no mass at its top), the
+/// string hanging in static equilibrium, the mast released at rest from its unloaded position
+/// ([`PrototypeState::release_derrick`]) and run for `periods` periods of its lumped chain's first
+/// mode, sampled every substep. Returns the record and the frequency of the top node's
+/// oscillation about its mean (Hz, from its zero crossings).
+///
+/// Source: `tests/prototype_verification.rs` checks the frequency against the lumped chain's
+/// closed form and the mean against 000 §2.1's static deflection.
+pub fn mast_release(
+    s: &Scenario,
+    periods: f64,
+) -> Result<(crate::results::Record, f64), PrototypeError> {
+    let fidelity = Fidelity {
+        flexible_derrick: true,
+        motors: true,
+        coupling: Some(GearCoupling::Rigid),
+    };
+    let mut p = params(s, fidelity)?;
+    p.operation = None;
+    let d = p.rig.derrick.expect("a flexible derrick");
+    let n = d.links as f64;
+    let chain = 2.0 * n * (d.stiffness / d.mass).sqrt() * (std::f64::consts::PI / (4.0 * n)).sin()
+        / std::f64::consts::TAU;
+    let model = PrototypeModel::new(p)?;
+    let mut state = PrototypeState::new(&model);
+    state.release_derrick(&model)?;
+    let record = state.run(&model, periods / chain, 1.0 / model.substep())?;
+    let y = record
+        .get("derrick_deflection")
+        .expect("a prototype record has the derrick's deflection");
+    let mean = y.iter().sum::<f64>() / y.len() as f64;
+    let about: Vec<f64> = y.iter().map(|v| v - mean).collect();
+    let freq = crate::results::signal::frequency_zero_crossings(&record.time, &about, 0.0).ok_or(
+        PrototypeError::Parameter {
+            name: "mast_release periods",
+            value: periods,
+            reason: "too short a run for three zero crossings of the mast's vibration",
+        },
+    )?;
+    Ok((record, freq))
 }
 
 /// Runs the scenario on the prototype for `duration` seconds: parameters, the analytical

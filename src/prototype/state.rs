@@ -28,6 +28,9 @@ pub struct PrototypeState {
     /// Force of the carriage's stops (the guide's `<limit>`) on it in the last substep (N, up
     /// positive; 0 off them).
     pub(crate) stop_force: f64,
+    /// The carriage's travel along the rack from its start, relative to the rack where it is
+    /// (m), after the last substep.
+    pub(crate) travel: f64,
     /// The last command exceeded the motor limit.
     pub(crate) saturated: bool,
     /// Total time spent saturated (s).
@@ -61,6 +64,7 @@ impl PrototypeState {
             velocity_error_integral: 0.0,
             pinion_force: 0.0,
             stop_force: 0.0,
+            travel: 0.0,
             saturated: false,
             saturated_time: 0.0,
             hook_load: 0.0,
@@ -108,7 +112,7 @@ impl PrototypeState {
             .set_angles(&mut self.torsion, &mut self.world.bodies, angles)
     }
 
-    /// Puts the derrick body at its unloaded position (deflection 0) at rest, everything else
+    /// Puts the mast's nodes at their unloaded positions (deflection 0) at rest, everything else
     /// where it is: the release of 000 §2.1 under the rig's load. An initial condition, before the
     /// first step; an error for a rigid derrick.
     pub fn release_derrick(&mut self, model: &PrototypeModel) -> Result<(), PrototypeError> {
@@ -119,12 +123,14 @@ impl PrototypeState {
                 reason: "the model's derrick is rigid: nothing to release",
             });
         }
-        let b = &model.bodies[model.rack];
-        let rb = &mut self.world.bodies[b.handle];
-        let mut tr = rb.translation();
-        tr.z = b.z0;
-        rb.set_translation(tr, true);
-        rb.set_linvel(Default::default(), true);
+        for &node in &model.mast {
+            let b = &model.bodies[node];
+            let rb = &mut self.world.bodies[b.handle];
+            let mut tr = rb.translation();
+            tr.z = b.z0;
+            rb.set_translation(tr, true);
+            rb.set_linvel(Default::default(), true);
+        }
         Ok(())
     }
 

@@ -30,6 +30,7 @@
 use rapier3d_f64::glamx::DVec3;
 
 use super::error::PrototypeError;
+use super::gear_drive::RackMotion;
 use super::model::{Drive, PrototypeModel, Start};
 use super::state::PrototypeState;
 use crate::gear::rig::stop_velocity;
@@ -120,6 +121,16 @@ impl PrototypeState {
         }
         let c = m.carriage;
         let m_c = m.bodies[c].mass;
+        // The rack where the carriage is on it (`PrototypeModel::rail`): the mast's nodes there
+        // and their weights, from the last substep's travel. Its displacement since the start,
+        // velocity and acceleration are the weighted nodes'; a force on the rack loads them
+        // with the same weights.
+        let rail = m.rail(st.travel);
+        let on_rail = |x: &[f64], origin: Option<&[f64]>| -> f64 {
+            rail.iter()
+                .filter_map(|&(n, w)| n.map(|n| w * (x[n] - origin.map_or(0.0, |o| o[n]))))
+                .sum()
+        };
         match m.params.drive {
             Drive::Prescribed => {
                 let op = m.params.operation;
@@ -166,7 +177,18 @@ impl PrototypeState {
                         for (t, sense) in torques.iter_mut().zip(&m.motor_senses).take(engaged) {
                             *t = sense * st.motor_torque;
                         }
-                        drive.advance(gear, st.f[c] - m_c * st.a[m.rack], &torques)?;
+                        let dynamic = |n: usize| bodies[m.bodies[n].handle].is_dynamic();
+                        let nodes = || {
+                            rail.iter().filter_map(|&(n, w)| {
+                                n.filter(|&n| dynamic(n)).map(|n| (n, w, m.bodies[n].mass))
+                            })
+                        };
+                        let rack = RackMotion {
+                            accel: nodes().map(|(n, w, mass)| w * st.f[n] / mass).sum(),
+                            mobility: nodes().map(|(_, w, mass)| w * w / mass).sum(),
+                            mass: m_c,
+                        };
+                        drive.advance(gear, st.f[c], rack, &torques)?;
                         st.pinion_force = gear.mean_force.iter().sum();
                     }
                     _ => {
@@ -177,7 +199,11 @@ impl PrototypeState {
                         st.f[c] += st.pinion_force;
                     }
                 }
-                st.f[m.rack] -= st.pinion_force;
+                for &(n, w) in &rail {
+                    if let Some(n) = n {
+                        st.f[n] -= w * st.pinion_force;
+                    }
+                }
             }
             Drive::Drawworks(dw) => {
                 let drum = st
@@ -202,29 +228,38 @@ impl PrototypeState {
             None if m.kinematic_carriage => 0.0,
             None => {
                 // The carriage's stops on the rack (the guide's `<limit>`), on the travel
-                // relative to the rack: an inelastic one-sided limit (`gear::rig::stop_velocity`)
-                // on the relative coordinate, whose mobility is `1/m_c + 1/m_rack` (the rack's
-                // term 0 on a rigid derrick).
-                let is_dynamic = |i: usize| bodies[m.bodies[i].handle].is_dynamic();
-                let (c, r) = (c, m.rack);
-                let inv_rack = if is_dynamic(r) {
-                    1.0 / m.bodies[r].mass
-                } else {
-                    0.0
-                };
-                let accel = |i: usize, inv: f64| st.f[i] * inv;
-                let s = (st.z[c] - st.z[r]) - (st.start_z[c] - st.start_z[r]);
-                let w = (st.v[c] - st.v[r]) + h * (accel(c, 1.0 / m_c) - accel(r, inv_rack));
+                // relative to the rack where the carriage is: an inelastic one-sided limit
+                // (`gear::rig::stop_velocity`) on the relative coordinate, whose mobility is
+                // `1/m_c + sum_k w_k^2 / m_k` over the rail's mast nodes (0 on a rigid
+                // derrick).
+                let dynamic = |n: usize| bodies[m.bodies[n].handle].is_dynamic();
+                let inv_rack: f64 = rail
+                    .iter()
+                    .filter_map(|&(n, w)| {
+                        n.filter(|&n| dynamic(n)).map(|n| w * w / m.bodies[n].mass)
+                    })
+                    .sum();
+                let rack_accel: f64 = rail
+                    .iter()
+                    .filter_map(|&(n, w)| {
+                        n.filter(|&n| dynamic(n))
+                            .map(|n| w * st.f[n] / m.bodies[n].mass)
+                    })
+                    .sum();
+                let s = (st.z[c] - st.start_z[c]) - on_rail(&st.z, Some(&st.start_z));
+                let w = (st.v[c] - on_rail(&st.v, None)) + h * (st.f[c] / m_c - rack_accel);
                 stop_velocity(s, w, m.travel, h)
                     .map_or(0.0, |target| (target - w) / (h * (1.0 / m_c + inv_rack)))
             }
         };
-        if st.gear.is_some() {
-            // The gear subsystem's stop acted on its carriage; its reaction is on the rack.
-            st.f[m.rack] -= st.stop_force;
-        } else {
+        if st.gear.is_none() {
             st.f[c] += st.stop_force;
-            st.f[m.rack] -= st.stop_force;
+        }
+        // The stop's reaction is on the rack (the gear subsystem's stop acted on its carriage).
+        for &(n, w) in &rail {
+            if let Some(n) = n {
+                st.f[n] -= w * st.stop_force;
+            }
         }
         for (i, b) in m.bodies.iter().enumerate() {
             let rb = &mut bodies[b.handle];
@@ -239,9 +274,16 @@ impl PrototypeState {
             // body's velocity takes it there in the step. Setting its velocity, not its pose,
             // spares rapier's pose-change handling (measured: a third of the gear's cost).
             let travel = gear.carriage_travel();
-            let rack = &bodies[m.bodies[m.rack].handle];
-            let z_rack = rack.translation().z + h * rack.linvel().z;
-            let z = st.start_z[c] + (z_rack - st.start_z[m.rack]) + travel;
+            let ahead: f64 = rail
+                .iter()
+                .filter_map(|&(n, w)| {
+                    n.map(|n| {
+                        let rb = &bodies[m.bodies[n].handle];
+                        w * (rb.translation().z + h * rb.linvel().z - st.start_z[n])
+                    })
+                })
+                .sum();
+            let z = st.start_z[c] + ahead + travel;
             let rb = &mut bodies[m.bodies[c].handle];
             rb.set_linvel(DVec3::new(0.0, 0.0, (z - st.z[c]) / h), false);
         }
@@ -263,6 +305,18 @@ impl PrototypeState {
             st.v[i] = v;
             st.z[i] = z;
         }
+        // The travel along the rack, relative to the rack where the carriage is.
+        st.travel = match &st.gear {
+            Some(gear) => gear.carriage_travel(),
+            None => {
+                let rail = m.rail(st.travel);
+                let u: f64 = rail
+                    .iter()
+                    .filter_map(|&(n, w)| n.map(|n| w * (st.z[n] - st.start_z[n])))
+                    .sum();
+                (st.z[c] - st.start_z[c]) - u
+            }
+        };
         if m.params.drive == Drive::Prescribed {
             // The pinion force the ideal drive supplied: m_c a_c = F_p + F_other.
             st.pinion_force = m_c * st.a[c] - st.f[c];
@@ -398,7 +452,7 @@ impl PrototypeState {
             st.stop_force,
         ]);
         if let (Some(drive), Some(g), Some(force)) = (&m.gear, &st.gear, &interval_force) {
-            // Zeros at t = 0, before the gear subsystem's first substep (default loads).
+            // At t = 0 the start's loads (`GearDrive::initial_state` evaluates them).
             for k in 0..m.params.rig.pinions as usize {
                 let l = &g.loads()[k];
                 row.extend([

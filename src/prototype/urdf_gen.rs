@@ -2,7 +2,9 @@
 //! `docs/urdf.md`), with the tooth meshes it names.
 //!
 //! Tree (z up, metres, the world frame at the derrick base):
-//! `world -[derrick_base: fixed | prismatic z]- derrick -[rack_mount: fixed]- rack
+//! `world -[derrick_base: fixed | prismatic z]- derrick -[rack_mount: fixed]- rack` (a flexible
+//! derrick: `world -[derrick_base]- mast_node_1 -[mast_element_2]- ... - derrick`, the mast's
+//! nodes on prismatic joints along z, [`DerrickParams`]), then `rack
 //!  -[carriage_guide: prismatic z, mimic pinion_1_joint x pitch radius]- carriage
 //!  -[pinion_k_joint: continuous x]- pinion_k (k = 1..N; k >= 2 mimic pinion_1_joint x 1)
 //!  -[top_drive_mount: fixed]- top_drive -[pipe_top: fixed | prismatic z]- pipe_node_0
@@ -31,19 +33,85 @@ use crate::gear::GearGeometry;
 use crate::gear::solid::{PINION_DENSITY, PinionSolid};
 use crate::scenario::{Drillstring, MassModel, Scenario, TopConnection, named_meshes};
 
-/// Derrick on its vertical spring (000 §2.1): equivalent mass; the stiffness and damping are
-/// scenario data applied as a force element.
+/// The flexible derrick: the mast as a fixed-free bar of `links` axial beam elements (the
+/// legs in parallel, `docs/prototype.md`, "The mast"). Node k (k = 1..N, at `k L / N`) carries
+/// the lumped mass `m_d / N`, the top node `m_d / 2N` and the rack (the `derrick` link); each
+/// element is a spring `N k_d` with damping `c`. The lumped fixed-free chain's first mode is
+/// `2 N sqrt(k_d/m_d) sin(pi/4N)`, the exact bar's `(pi/2) sqrt(k_d/m_d)` to within
+/// `1 - sin(x)/x` at `x = pi/4N` (0.64 % for N = 4); the single-degree-of-freedom derrick of
+/// 000 §2.1 (`m_d/3` on `k_d`) is its Rayleigh estimate, 10 % high (`validate --case derrick`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DerrickParams {
-    /// Equivalent (participating) mass of the derrick (kg): `m_d / 3` for a uniform bar.
+    /// Mast mass m_d (kg): `mass_factor rho n_legs A_leg L` (000 §2.1).
     pub mass: f64,
-    /// Mass whose weight loads the derrick coordinate (kg): the generalised force of the bar's
-    /// own weight, `m_d g / 2` (000 §2.1), so `m_d / 2`; it differs from the inertia `m_d / 3`.
-    pub weight_mass: f64,
-    /// Equivalent vertical stiffness (N/m).
+    /// Axial stiffness of the whole mast k_d (N/m): the legs in parallel, `n_legs E A_leg / L`
+    /// (000 §2.1).
     pub stiffness: f64,
-    /// Equivalent viscous damping (N s/m).
+    /// Viscous damping of each element (N s/m) ([`DerrickParams::with_structural_damping`]).
     pub damping: f64,
+    /// Links N the mast is cut into, at least 1 ([`MAST_LINKS`] by default).
+    pub links: usize,
+}
+
+/// Links the mast is cut into by default: 4, the fewest the structure is to have. The lumped
+/// chain's first mode is then 0.64 % under the exact bar's (`1 - sin(x)/x`, `x = pi/16`), against
+/// the 10 % of the single-degree-of-freedom derrick; its highest mode, `2 N sqrt(k_d/m_d)` = 531
+/// rad/s for the reference mast (45 m, four 0.012 m^2 legs, mass factor 3), leaves the string's
+/// 1 ms substep cap in place ([`DerrickParams::omega_max`]). Why not more: the multirate
+/// criterion (`tests/multirate.rs`). With 6 links the load reversal's least load share read
+/// 0.969, 0.996 and 0.996 at coupling steps of 0.5, 0.25 and 0.125 ms: the mesh meets the rack's
+/// lightest node (`m_d / 2N`, 4.2 t) there, and a lighter node stiffens its coupling to the mesh;
+/// with 4 links it read 0.99616 at all three (`docs/prototype.md`, "The mast").
+pub const MAST_LINKS: usize = 4;
+
+/// Logarithmic decrement of the mast's structural damping in its first mode: 0.03, EN 1991-1-4
+/// Table F.2's `delta_s` for lattice steel towers (the `b_1` of ENV 1991-2-4 Annex C for the
+/// same type), a damping ratio `delta / 2 pi` = 0.48 %. An assumption: the code gives it for a
+/// tower's flexural modes, the mast's first mode here is axial; the decrement of a bolted
+/// lattice is set by its joints, which slip under either.
+pub const MAST_LOG_DECREMENT: f64 = 0.03;
+
+impl DerrickParams {
+    /// The mast of mass `mass` (kg) and stiffness `stiffness` (N/m) in `links` links with the
+    /// structural damping of [`MAST_LOG_DECREMENT`], stiffness-proportional (Rayleigh's `beta K`):
+    /// each element's damping `c_e = beta k_e` with `beta = 2 zeta_1 / omega_1`, `zeta_1 =
+    /// delta / 2 pi` and `omega_1 = (pi/2) sqrt(k_d / m_d)` the bar's first mode, so that mode j
+    /// has `zeta_j = zeta_1 omega_j / omega_1` (Clough and Penzien, "Dynamics of Structures",
+    /// Rayleigh damping): the first mode damped as the code says, the chain's higher modes,
+    /// which its lumping gets least right, more.
+    pub fn with_structural_damping(mass: f64, stiffness: f64, links: usize) -> Self {
+        let zeta = MAST_LOG_DECREMENT / std::f64::consts::TAU;
+        let omega_1 = std::f64::consts::FRAC_PI_2 * (stiffness / mass).sqrt();
+        Self {
+            mass,
+            stiffness,
+            damping: 2.0 * zeta / omega_1 * links as f64 * stiffness,
+            links,
+        }
+    }
+
+    /// Lumped mass of mast node k (k = 1..N) (kg): `m_d / N`, the top node's `m_d / 2N`.
+    pub fn node_mass(&self, k: usize) -> f64 {
+        let n = self.links as f64;
+        if k == self.links {
+            self.mass / (2.0 * n)
+        } else {
+            self.mass / n
+        }
+    }
+
+    /// Stiffness of one element `N k_d` (N/m).
+    pub fn element_stiffness(&self) -> f64 {
+        self.links as f64 * self.stiffness
+    }
+
+    /// An upper bound of the chain's highest natural frequency (rad/s): `2 sqrt(k_e / m_e)`
+    /// with `k_e = N k_d` and `m_e = m_d / N`, the chain's antiphase limit (its modes are
+    /// `2 sqrt(k_e/m_e) sin((2j - 1) pi / 4N)`); the substep bound `h <= 1 / omega_max` of
+    /// [`super::settings::Settings::substep_for`] applies to it.
+    pub fn omega_max(&self) -> f64 {
+        2.0 * (self.element_stiffness() * self.links as f64 / self.mass).sqrt()
+    }
 }
 
 /// The hoisting system (maps 1:1 to the scenario's `rig`, with its gear).
@@ -442,6 +510,17 @@ pub mod names {
         format!("pipe_element_{k}")
     }
 
+    /// Mast node k (1..N-1) link; the top node N is the `derrick` link, which carries the rack.
+    pub fn mast_node(k: usize) -> String {
+        format!("mast_node_{k}")
+    }
+
+    /// Mast element k (2..=N), the prismatic joint from node k-1 to node k; element 1 is
+    /// `derrick_base`, from the world.
+    pub fn mast_element(k: usize) -> String {
+        format!("mast_element_{k}")
+    }
+
     /// Pinion k (1..=N) link.
     pub fn pinion(k: u32) -> String {
         format!("pinion_{k}")
@@ -479,7 +558,7 @@ fn rig_links(rig: &RigParams, links: &mut Vec<Link>, joints: &mut Vec<Joint>) {
     // The mast: four legs behind the rack.
     let mut derrick = Link {
         inertial: rig.derrick.map_or_else(Inertial::default, |d| {
-            derrick_inertial(rig, d, xyz(0.0, -r - 1.4, h / 2.0))
+            derrick_inertial(rig, d, xyz(0.0, -r - 1.4, h))
         }),
         ..frame(DERRICK)
     };
@@ -496,28 +575,17 @@ fn rig_links(rig: &RigParams, links: &mut Vec<Link>, joints: &mut Vec<Joint>) {
         );
     }
     links.push(derrick);
-    joints.push(match rig.derrick {
-        None => joint(
+    match rig.derrick {
+        None => joints.push(joint(
             DERRICK_BASE,
             JointType::Fixed,
             WORLD,
             DERRICK,
             xyz(0.0, 0.0, 0.0),
             [0.0, 0.0, 1.0],
-        ),
-        Some(_) => Joint {
-            // Non-binding travel of +-1 m: a derrick deflects by millimetres.
-            limit: limits(-1.0, 1.0),
-            ..joint(
-                DERRICK_BASE,
-                JointType::Prismatic,
-                WORLD,
-                DERRICK,
-                xyz(0.0, 0.0, 0.0),
-                [0.0, 0.0, 1.0],
-            )
-        },
-    });
+        )),
+        Some(d) => mast(&d, DERRICK, [0.0, -r - 1.4], h, links, joints),
+    }
     // The rack: its frame on the pitch line at the derrick base; its teeth (the mesh frame of
     // `gear::geometry`) centred at mid-height.
     let mut rack = frame(RACK);
@@ -674,47 +742,109 @@ fn rig_only_robot(rig: &RigParams) -> Robot {
     }
 }
 
-/// A rig URDF's derrick as the fidelity has it (000 §2.1): `derrick_base` fixed for a rigid
-/// derrick, or prismatic along z with the derrick link carrying the equivalent mass `m_d / 3`
-/// of its spring model. The derrick's model is the fidelity's choice, not the file's.
+/// A rig URDF's derrick as the fidelity has it: `derrick_base` fixed for a rigid derrick, or the
+/// mast as a chain of [`DerrickParams::links`] nodes on prismatic joints along z from the world
+/// to the file's derrick link ([`mast`]), which becomes the top node. The derrick's model is the
+/// fidelity's choice, not the file's.
 fn set_derrick(robot: &mut Robot, rig: &RigParams) -> Result<(), UrdfErrorKind> {
     use names::*;
-    let j = robot
+    let at = robot
         .joints
-        .iter_mut()
-        .find(|j| j.name == DERRICK_BASE)
+        .iter()
+        .position(|j| j.name == DERRICK_BASE)
         .ok_or_else(|| UrdfErrorKind::NotARig {
             element: "joint",
             name: DERRICK_BASE.to_owned(),
             reason: "missing: the derrick's joint to the world".to_owned(),
         })?;
     match rig.derrick {
-        None => j.joint_type = JointType::Fixed,
+        None => robot.joints[at].joint_type = JointType::Fixed,
         Some(d) => {
-            j.joint_type = JointType::Prismatic;
-            j.axis = Axis {
-                xyz: Vec3([0.0, 0.0, 1.0]),
-            };
-            // Non-binding travel of +-1 m: a derrick deflects by millimetres.
-            j.limit = limits(-1.0, 1.0);
-            let link = j.child.link.clone();
-            if let Some(l) = robot.links.iter_mut().find(|l| l.name == link) {
-                l.inertial = derrick_inertial(rig, d, l.inertial.origin.clone());
+            let base = robot.joints.remove(at);
+            let top = base.child.link;
+            let link = robot.links.iter_mut().find(|l| l.name == top);
+            let mut xy = [0.0, 0.0];
+            if let Some(l) = link {
+                xy = [l.inertial.origin.xyz.0[0], l.inertial.origin.xyz.0[1]];
+                l.inertial = derrick_inertial(rig, d, xyz(xy[0], xy[1], rig.rack_length));
             }
+            let (mut links, mut joints) = (Vec::new(), Vec::new());
+            mast(&d, &top, xy, rig.rack_length, &mut links, &mut joints);
+            robot.links.extend(links);
+            robot.joints.extend(joints);
         }
     }
     Ok(())
 }
 
-/// The derrick link's `<inertial>` on its spring: the equivalent mass `m_d / 3` at `com`, with
-/// the tensor of the mast's 2.4 m square envelope over the rack's length (its rotations are
-/// locked in the axial prototype, so the tensor does not enter).
+/// The mast's nodes below its top link `top` and their joints (`DerrickParams`): `mast_node_k`
+/// (k = 1..N-1) of mass `m_d / N` at height `k L / N` over `(x, y) = xy`, each drawn as a bracing
+/// frame of the 2.4 m square mast; `derrick_base` from the world to node 1 and `mast_element_k`
+/// from node k-1 to node k (node N = `top`), prismatic along z with every frame at the base
+/// (the elements' rest lengths are the force elements', `PrototypeModel`), limits of +-1 m that a
+/// mast deflecting by millimetres never reaches.
+fn mast(
+    d: &DerrickParams,
+    top: &str,
+    xy: [f64; 2],
+    height: f64,
+    links: &mut Vec<Link>,
+    joints: &mut Vec<Joint>,
+) {
+    use names::*;
+    let n = d.links;
+    let dl = height / n as f64;
+    let name = |k: usize| {
+        if k == n { top.to_owned() } else { mast_node(k) }
+    };
+    for k in 1..n {
+        let m = d.node_mass(k);
+        let z = k as f64 * dl;
+        let mut node = massive(
+            &mast_node(k),
+            m,
+            xyz(xy[0], xy[1], z),
+            box_inertia(m, [2.4, 2.4, dl]),
+        );
+        shape(
+            &mut node,
+            &format!("mast_brace_{k}"),
+            xyz(xy[0], xy[1], z),
+            cuboid(2.4, 2.4, 0.1),
+            MAST,
+        );
+        links.push(node);
+    }
+    for k in 1..=n {
+        let (joint_name, parent) = if k == 1 {
+            (DERRICK_BASE.to_owned(), WORLD.to_owned())
+        } else {
+            (mast_element(k), name(k - 1))
+        };
+        joints.push(Joint {
+            limit: limits(-1.0, 1.0),
+            ..joint(
+                &joint_name,
+                JointType::Prismatic,
+                &parent,
+                &name(k),
+                xyz(0.0, 0.0, 0.0),
+                [0.0, 0.0, 1.0],
+            )
+        });
+    }
+}
+
+/// The derrick link's `<inertial>`: the mast's top node, mass `m_d / 2N` at `com`, with the
+/// tensor of the mast's 2.4 m square envelope over one element's length (its rotations are locked
+/// in the axial prototype, so the tensor does not enter).
 fn derrick_inertial(rig: &RigParams, d: DerrickParams, com: Pose) -> Inertial {
+    let m = d.node_mass(d.links);
     massive(
         names::DERRICK,
-        d.mass,
+        m,
         com,
-        box_inertia(d.mass, [2.4, 2.4, rig.rack_length]),
+        box_inertia(m, [2.4, 2.4, rig.rack_length / d.links as f64]),
     )
     .inertial
 }

@@ -7,9 +7,10 @@ use crate::analytical::derrick::DerrickParams;
 use crate::analytical::driven::{self, VelocityLoop};
 use crate::analytical::run as analytical;
 use crate::error::Error;
+use crate::prototype::model::PrototypeModel;
 use crate::prototype::settings::GearRig;
 use crate::prototype::urdf_gen::SPACING_PITCHES;
-use crate::prototype::{self, Fidelity};
+use crate::prototype::{self, Fidelity, PrototypeError};
 use crate::results::RunOutput;
 use crate::results::signal;
 use crate::scenario::shipped as shipped_scenario;
@@ -142,19 +143,22 @@ fn with_elements(s: &Scenario, n: usize, mass: MassModel) -> Scenario {
     s
 }
 
-/// Derrick (000 §2.1; `docs/validation.md`, "The derrick case"): the SDOF's frequency against
-/// the exact fixed-free bar of the same legs, modulus and distributed mass (the mass factor's
-/// density `mf rho`, wave speed `c = sqrt(E / (mf rho))`), bare and with the carriage braked at
-/// the top (the travelling assembly `m_t` as an end mass): `omega = beta c / L` with
-/// `beta tan beta = m_d / M_tip` (Timoshenko, Young and Weaver, "Vibration Problems in
-/// Engineering", the longitudinal vibration of a bar with a mass at its end; `beta = pi/2`
-/// bare). The SDOF is Rayleigh's quotient of the linear mode shape: `sqrt(3 k_d / m_d)` bare
-/// and `sqrt(k_d / (m_d/3 + M_tip))` with the end mass, an upper bound of the exact value
-/// (`2 sqrt(3)/pi` = 1.103 times it bare). Validation rows (a simplification against the exact
-/// solution of the same continuum), reported without a tolerance. The prototype's derrick body
-/// is that SDOF (`prototype::model`, `DerrickParams`): a row comparing it with 2.1 would check 2.1
-/// against itself, so the case has none; `tests/prototype_verification.rs` checks its
-/// integration against the ODE it integrates.
+/// The derrick case (`docs/validation.md`, "The derrick case"): 000 §2.1's single-degree-of-
+/// freedom derrick and the prototype's mast against the exact fixed-free bar (Timoshenko, Young
+/// and Weaver, "Vibration Problems in Engineering", the longitudinal vibration of a bar with a
+/// mass at its end; `beta = pi/2` bare), bare and with the carriage braked at the top (an end mass
+/// `M = m_t`, `beta tan beta = m_d / M`).
+/// - The SDOF is Rayleigh's quotient of the linear mode shape: `sqrt(3 k_d / m_d)` bare and
+///   `sqrt(k_d / (m_d/3 + M))` with the end mass, an upper bound of the exact value
+///   (`2 sqrt(3)/pi` = 1.103 times it bare). Validation rows, without a tolerance.
+/// - The prototype's mast is the bar in N lumped links (`prototype::urdf_gen::DerrickParams`):
+///   bare, the frequency of its free vibration in a run ([`prototype::scenario_run::mast_release`],
+///   100 periods); braked, the first mode of the assembled chain with `M` on its top node
+///   (`PrototypeModel::mast_mode`). Verification rows: the lumped chain's discretisation error
+///   is `1 - sin(x)/x` at `x = pi/4N` bare (its first mode `2 N sqrt(k_d/m_d) sin(x)` against
+///   `(pi/2) sqrt(k_d/m_d)`), and less with an end mass, which makes the mode shape more nearly
+///   linear, where a lumped chain is exact; the tolerance is that bound plus 1e-3 for the run's
+///   integration and measurement (`tests/prototype_verification.rs`).
 fn derrick() -> Vec<Row> {
     let Ok(s) = load("tripping_out.toml") else {
         return Vec::new();
@@ -165,7 +169,7 @@ fn derrick() -> Vec<Row> {
     let hz = |omega: f64| omega / std::f64::consts::TAU;
     let exact = |tip: f64| hz(fundamental_omega(d.mass, tip, c, der.height));
     let m_t = s.rig.top_drive_mass;
-    vec![
+    let mut rows = vec![
         Row::new(
             "frequency_bare",
             "Hz",
@@ -189,7 +193,47 @@ fn derrick() -> Vec<Row> {
                  beta c/L; the heavy end mass makes the linear mode shape nearly exact"
             ),
         ),
-    ]
+    ];
+    let mast = || -> Result<(f64, f64, usize), PrototypeError> {
+        let (_, bare) = prototype::scenario_run::mast_release(&s, 100.0)?;
+        let p = prototype::scenario_run::params(&s, Fidelity::FULL)?;
+        let links = p.rig.derrick.map_or(0, |d| d.links);
+        let model = PrototypeModel::new(p)?;
+        let braked = model.mast_mode(m_t).map_or(f64::NAN, hz);
+        Ok((bare, braked, links))
+    };
+    let (bare, braked, links) = mast().unwrap_or((f64::NAN, f64::NAN, 0));
+    let x = std::f64::consts::PI / (4.0 * links as f64);
+    let bound = 1.0 - x.sin() / x + 1e-3;
+    rows.extend([
+        Row::new(
+            "mast_frequency_bare",
+            "Hz",
+            Some(exact(0.0)),
+            Some(bare),
+            Some(bound),
+            Comparison::Verification,
+            format!(
+                "the exact fixed-free bar against the prototype's mast of {links} lumped links released \
+                 under a constant load (the carriage held by its motors): its free vibration in a run, \
+                 100 periods; tolerance the lumped chain's bound 1 - sin(x)/x, x = pi/4N, plus 1e-3"
+            ),
+        ),
+        Row::new(
+            "mast_frequency_braked_carriage",
+            "Hz",
+            Some(exact(m_t)),
+            Some(braked),
+            Some(bound),
+            Comparison::Verification,
+            format!(
+                "the exact bar with the end mass M = {m_t:.0} kg against the first mode of the prototype's \
+                 assembled mast ({links} links) with M on its top node; an end mass lowers the \
+                 discretisation error below the bare bound"
+            ),
+        ),
+    ]);
+    rows
 }
 
 /// Verification rows (n-element chain against the prototype, same physics) and the two runs
@@ -240,7 +284,7 @@ fn tripping() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
             (
                 "bha_peak_accel",
                 0.076,
-                "the seed's single consistent element (n = 1) against n = 100 lumped with derrick spring, \
+                "the seed's single consistent element (n = 1) against n = 100 lumped with the flexible mast, \
                  motors and tooth contact; its causes and their shares: the attribution row",
             ),
             (
@@ -629,7 +673,7 @@ fn gear_rig() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
 
 /// Load reversal (`docs/gears.md`, "Load reversal"): the quasi-static mesh force of force control
 /// (`analytical::force_control`: the lagged command shared equally by the engaged pinions)
-/// against the prototype with the scenario's tooth contact, derrick spring and motors.
+/// against the prototype with the scenario's tooth contact, flexible mast and motors.
 fn load_reversal() -> Result<(Vec<Row>, Vec<RunOutput>), Error> {
     let s = load("load_reversal.toml")?;
     let duration = s.simulation.duration;
@@ -770,10 +814,10 @@ fn attribution_rows(
 /// The attribution rows of `names` for the seed's model `seed` and the prototype at
 /// `fidelity`, `full`, on the scenario's operation (tripping or the drilling start). They
 /// differ by the string's discretisation, the motors' drive, the mesh's compliance, the tooth
-/// geometry and, where the fidelity has it, the derrick spring, each shown by two runs that
+/// geometry and, where the fidelity has it, the mast's compliance, each shown by two runs that
 /// differ by it alone. Added to the analytical side: the n = 100 lumped string
 /// ([`analytical::run`]), then the motors' lag and PI velocity loop on the top drive with the
-/// pinions' reflected inertia ([`driven`]). Removed from the prototype: the derrick spring (the
+/// pinions' reflected inertia ([`driven`]). Removed from the prototype: the flexible mast (the
 /// mast fixed to the ground, tooth contact kept: the derrick's path through the mesh goes with
 /// it), then the tooth geometry (tooth contact against a linear mesh spring of ISO 6336-1's mean
 /// mesh stiffness `c_gamma B`, with the backlash: the pairs in contact no longer change as the
@@ -840,7 +884,7 @@ fn attribution(
     ];
     if let Some(grounded) = &grounded {
         causes.push(Cause {
-            what: "the derrick spring (against the mast fixed to the ground, with tooth contact)",
+            what: "the mast's compliance (the flexible mast against the mast fixed to the ground, with tooth contact)",
             from: grounded,
             to: full,
         });
