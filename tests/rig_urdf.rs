@@ -140,7 +140,8 @@ fn fails_naming(path: &Path, key: &str, words: &str) {
 
 /// Bad rig URDFs exit 2 naming the scenario key and the reason: a file that is not there, a
 /// key the scenario sets against the URDF, a URDF without the `<rackdrill>` element, a
-/// `<rackdrill>` value that is not a number.
+/// `<rackdrill>` value that is not a number, an attribute or a child element of `<rackdrill>`
+/// that the build does not know (naming the element and the attribute).
 #[test]
 fn a_bad_rig_urdf_is_an_input_error() {
     let dir = tempfile::tempdir().unwrap();
@@ -163,6 +164,19 @@ fn a_bad_rig_urdf_is_an_input_error() {
             "nan.urdf",
             urdf.replace("module=\"0.03\"", "module=\"thirty\""),
             "not a finite number",
+        ),
+        (
+            "unknown_attribute.urdf",
+            urdf.replace("module=\"0.03\"", "module=\"0.03\" helix_angle_deg=\"10\""),
+            "<rackdrill><gear> has the attribute `helix_angle_deg`",
+        ),
+        (
+            "unknown_element.urdf",
+            urdf.replace(
+                "  <rackdrill version=\"1\">\n",
+                "  <rackdrill version=\"1\">\n    <brakes torque=\"1e5\"/>\n",
+            ),
+            "brakes",
         ),
     ] {
         let file = own_rig(dir.path(), name, &text);

@@ -17,8 +17,11 @@ use toml::{Table, Value};
 
 use crate::input::InputError;
 
-/// The `<rackdrill>` element of a rig URDF (attributes in SI units, the scenario's key names).
+/// The `<rackdrill>` element of a rig URDF (attributes in SI units, the scenario's key names). A
+/// child element it does not know is an error (`deny_unknown_fields`), as is an attribute
+/// ([`fill`]): the file would say something the model ignores.
 #[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Extension {
     #[serde(rename = "@version")]
     version: u32,
@@ -160,6 +163,12 @@ pub(super) fn fill(table: &mut Table, file: &Path) -> Result<(), InputError> {
         ("motors", &ext.motors, MOTOR_KEYS),
         ("derrick", &ext.derrick, DERRICK_KEYS),
     ] {
+        if let Some((unknown, _)) = attrs.0.iter().find(|(a, _)| !keys.iter().any(|k| k.0 == a)) {
+            return Err(bad(format!(
+                "<rackdrill><{element}> has the attribute `{unknown}`, which this build does not know (it reads {})",
+                keys.iter().map(|k| k.0).collect::<Vec<_>>().join(", ")
+            )));
+        }
         for &(attr, tables, key, integer) in keys {
             let text = attrs
                 .0
