@@ -84,6 +84,7 @@ fn rig_step(c: &mut Criterion) {
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
         pinion_damping: 0.0,
+        pinion_friction: 0.0,
         carriage: Carriage::free(40000.0),
         substep: 1e-4,
     })

@@ -218,6 +218,7 @@ fn rig(mesh: GearMesh, pinions: usize, carriage: Carriage) -> RapierRig {
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
         pinion_damping: 0.0,
+        pinion_friction: 0.0,
         carriage,
         substep: 1e-4,
     })
@@ -577,6 +578,7 @@ fn two_pinion_spec() -> RigSpec {
         pinion_mass: 200.0,
         pinion_inertia: 6.25,
         pinion_damping: 0.0,
+        pinion_friction: 0.0,
         carriage: Carriage::free(4000.0),
         substep: 1e-4,
     }

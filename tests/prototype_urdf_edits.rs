@@ -10,6 +10,7 @@ mod common;
 
 use common::rackdrill;
 
+use rackdrill::prototype::model::Drive;
 use rackdrill::prototype::scenario_run::{Fidelity, params, run, run_params};
 use rackdrill::prototype::settings::Settings;
 use rackdrill::results::RunOutput;
@@ -71,6 +72,9 @@ fn edited_rig(
     std::fs::write(&path, scenario_edit(&scenario)).unwrap();
     path
 }
+
+/// An edit of a URDF's text.
+type Edit = dyn Fn(&str) -> String;
 
 /// `text` with the first occurrence of `from` after `anchor` replaced by `to`.
 fn replace_after(text: &str, anchor: &str, from: &str, to: &str) -> String {
@@ -279,14 +283,18 @@ fn a_pinion_off_the_pitch_line_is_an_input_error() {
     );
 }
 
-/// The reference rig (all 8 motors engaged) with `<dynamics damping="5000"/>` (N m s/rad) on
-/// every pinion joint: each pinion turning at `w = v / r` takes the torque `c w` more from its
-/// motor, so in the steady hoist at v = 0.5 m/s (r = 0.25 m) the motors' mean torque over 8..12 s
-/// rises by `c v / r` = 10 kN m, within 2 %. On the rigid coupling the damping is reflected onto
-/// the carriage's travel as `N c / r^2`, which the `N_e = N` motors share: the same rise.
-#[test]
-fn pinion_joint_damping_is_taken_from_the_motors() {
-    let dir = scratch("damping");
+/// The steady hoist's mean motor torque over 10..30 s on the rigid and the `mesh_spring` coupling,
+/// for the reference rig with all 8 motors engaged, unedited and with `edit` made to its URDF:
+/// the rise, per coupling, less what the rise of the mean hook load takes (`r / N_e` of it). The
+/// motors carry the hook load and what the joints take (the carriage's balance; its mean
+/// acceleration over the window is nil at a steady hoist), and the hook load's mean over the
+/// window differs between the two runs by the string's ringing after the ramp, which the edit
+/// changes. A first version compared the torques alone over 8..12 s and the guide friction's rise
+/// read 1.4 % and 4.7 % low; over 10..30 s (six periods of the string's 0.30 Hz mode) the
+/// `mesh_spring` one still read 3.6 % low, with its mean hook load 7.3 kN lower: this
+/// correction.
+fn torque_rise(name: &str, edit: impl Fn(&str) -> String) -> Vec<(GearCoupling, f64)> {
+    let dir = scratch(name);
     let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
     let plain = edited_rig(
         &dir.join("plain"),
@@ -294,64 +302,120 @@ fn pinion_joint_damping_is_taken_from_the_motors() {
         |t| format!("{t}\n"),
         engage_all,
     );
-    let (c, v, r) = (5000.0, 0.5, 0.25);
-    let damped = edited_rig(
-        &dir.join("damped"),
-        "tripping_out.toml",
-        |t| {
+    let edited = edited_rig(&dir.join("edited"), "tripping_out.toml", edit, engage_all);
+    [GearCoupling::Rigid, GearCoupling::MeshSpring]
+        .into_iter()
+        .map(|coupling| {
+            let go =
+                |path: &Path| run(&Scenario::load(path).unwrap(), 30.0, motors(coupling)).unwrap();
+            let (a, b) = (go(&plain), go(&edited));
+            let rise = |name: &str| mean_after(&b, name, 10.0) - mean_after(&a, name, 10.0);
+            (
+                coupling,
+                rise("motor_torque") - rise("hook_load") * 0.25 / 8.0,
+            )
+        })
+        .collect()
+}
+
+/// `<dynamics>` on a joint the motors drive through, in the steady hoist at v = 0.5 m/s
+/// (r = 0.25 m, 8 motors engaged): the motors' mean torque rises by what the joint takes, within
+/// 2 % (what is left of the string's ringing in the window's mean, [`torque_rise`]), on both
+/// couplings. On the rigid coupling the pinions' joints are reflected onto the carriage's travel
+/// (`c / r^2` and `T_f / r` per pinion), which the `N_e = N` motors share: the same rise.
+/// - `damping="5000"` (N m s/rad) on every pinion joint: each pinion at `w = v / r` takes `c w`
+///   more, a rise of `c v / r` = 10 kN m;
+/// - `friction="2000"` (N m) on every pinion joint: each motor overcomes its pinion's friction,
+///   a rise of `T_f` = 2 kN m;
+/// - `friction="200000"` (N) on `carriage_guide`: the motors together overcome the guide's
+///   friction, a rise of `F_f r / N_e` = 6.25 kN m.
+#[test]
+fn joint_dynamics_are_taken_from_the_motors() {
+    let pinions = |dynamics: &'static str| {
+        move |t: &str| {
             t.replace(
                 "<axis xyz=\"1 0 0\"/>",
-                &format!("<axis xyz=\"1 0 0\"/>\n    <dynamics damping=\"{c}\" friction=\"0\"/>"),
+                &format!("<axis xyz=\"1 0 0\"/>\n    {dynamics}"),
             )
-        },
-        engage_all,
-    );
-    for coupling in [GearCoupling::Rigid, GearCoupling::MeshSpring] {
-        let go = |path: &Path| run(&Scenario::load(path).unwrap(), 12.0, motors(coupling)).unwrap();
-        let rise = mean_after(&go(&damped), "motor_torque", 8.0)
-            - mean_after(&go(&plain), "motor_torque", 8.0);
-        eprintln!(
-            "{coupling:?}: torque rise {rise} N m (c v / r = {} N m)",
-            c * v / r
-        );
-        assert!(
-            (rise / (c * v / r) - 1.0).abs() < 0.02,
-            "{coupling:?}: torque rise {rise} N m, expected {}",
-            c * v / r
-        );
+        }
+    };
+    let guide = |t: &str| {
+        replace_after(
+            t,
+            "name=\"carriage_guide\"",
+            "<axis xyz=\"0 0 1\"/>",
+            "<axis xyz=\"0 0 1\"/>\n    <dynamics damping=\"0\" friction=\"200000\"/>",
+        )
+    };
+    let cases: [(&str, Box<Edit>, f64); 3] = [
+        (
+            "pinion-damping",
+            Box::new(pinions("<dynamics damping=\"5000\" friction=\"0\"/>")),
+            5000.0 * 0.5 / 0.25,
+        ),
+        (
+            "pinion-friction",
+            Box::new(pinions("<dynamics damping=\"0\" friction=\"2000\"/>")),
+            2000.0,
+        ),
+        ("guide-friction", Box::new(guide), 200_000.0 * 0.25 / 8.0),
+    ];
+    for (name, edit, expected) in cases {
+        for (coupling, rise) in torque_rise(name, edit) {
+            eprintln!("{name}, {coupling:?}: torque rise {rise} N m (closed form {expected} N m)");
+            assert!(
+                (rise / expected - 1.0).abs() < 0.02,
+                "{name}, {coupling:?}: torque rise {rise} N m, expected {expected}"
+            );
+        }
     }
 }
 
-/// `<dynamics friction>` on a joint is an input error naming the joint (exit 2): the prototype
-/// does not model joint friction yet, and a value it would ignore is not accepted.
+/// Coulomb friction sticks as well as slides (`gear::rig::friction_impulse`): the three-pinion
+/// rig with one motor engaged, which cannot hold the load (`T_max / r` = 444 kN against the
+/// 838 kN hanging), and `carriage_guide` friction either side of the deficit `W - T_max / r`.
+/// Above it (600 kN) the carriage never moves (its travel stays within 1e-6 m of its start over
+/// 5 s); below it (200 kN) it slides down onto its lower stop, 1 cm below the start. On both
+/// couplings.
 #[test]
-fn joint_friction_is_an_input_error() {
-    let dir = scratch("friction");
-    let scenario = edited_rig(
-        &dir,
-        "tripping_three_pinions.toml",
-        |t| {
-            replace_after(
-                t,
-                "name=\"pinion_3_joint\"",
-                "<axis xyz=\"1 0 0\"/>",
-                "<axis xyz=\"1 0 0\"/>\n    <dynamics damping=\"0\" friction=\"50\"/>",
-            )
-        },
-        |s| s.to_owned(),
-    );
-    let out = rackdrill(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--model",
-        "prototype",
-        "--duration",
-        "0.1",
-    ]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("pinion_3_joint") && err.contains("friction"),
-        "{err}"
-    );
+fn guide_friction_holds_what_it_can() {
+    for (friction, holds) in [(600_000.0, true), (200_000.0, false)] {
+        let dir = scratch(&format!("stick-{friction}"));
+        let scenario = edited_rig(
+            &dir,
+            "tripping_three_pinions.toml",
+            |t| {
+                replace_after(
+                    t,
+                    "name=\"carriage_guide\"",
+                    "<axis xyz=\"0 0 1\"/>",
+                    &format!(
+                        "<axis xyz=\"0 0 1\"/>\n    <dynamics damping=\"0\" friction=\"{friction}\"/>"
+                    ),
+                )
+            },
+            |s| s.to_owned(),
+        );
+        let s = Scenario::load(&scenario).unwrap();
+        for coupling in [GearCoupling::Rigid, GearCoupling::MeshSpring] {
+            // One motor engaged, past the scenario's check that the motors can hold the load.
+            let mut p = params(&s, motors(coupling)).unwrap();
+            if let Drive::Motors(m) = &mut p.drive {
+                m.engaged = 1;
+            }
+            let out = run_params(&s, p, 5.0).unwrap();
+            let travel = channel(&out, "top_drive_position");
+            let low = travel.iter().copied().fold(f64::MAX, f64::min);
+            eprintln!("friction {friction} N, {coupling:?}: lowest travel {low} m");
+            if holds {
+                assert!(low.abs() < 1e-6, "{coupling:?}: slid to {low} m");
+            } else {
+                let stop = -Settings::default().stop_clearance;
+                assert!(
+                    (low - stop).abs() < 1e-6,
+                    "{coupling:?}: lowest {low} m, stop {stop} m"
+                );
+            }
+        }
+    }
 }

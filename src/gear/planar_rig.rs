@@ -17,7 +17,7 @@ use parry3d_f64::math::Vector;
 use super::GearError;
 use super::loads::MeshLoad;
 use super::mesh::CacheLimits;
-use super::rig::{Carriage, RigSpec, stop_velocity};
+use super::rig::{Carriage, RigSpec, friction_impulse, stop_velocity};
 
 /// The gear subsystem in reduced coordinates: its constants. The state it advances is a
 /// [`PlanarState`] ([`PlanarRig::initial_state`]).
@@ -121,12 +121,23 @@ impl PlanarRig {
                 torque -= (t.point - c).cross(t.force).z;
             }
             st.rates[k] += h * torque / self.spec.pinion_inertia;
+            // The joint's friction as the rapier rig's (`super::rig::friction_impulse`), the
+            // mobility `1 / J`.
+            let j = self.spec.pinion_inertia;
+            st.rates[k] +=
+                friction_impulse(st.rates[k], 1.0 / j, h * self.spec.pinion_friction) / j;
             st.angles[k] += h * st.rates[k];
         }
         st.stop_force = 0.0;
-        if let Carriage::Free { mass, stops } = self.spec.carriage {
+        if let Carriage::Free {
+            mass,
+            stops,
+            friction,
+        } = self.spec.carriage
+        {
             let total = mass + self.spec.pinions as f64 * self.spec.pinion_mass;
             st.velocity += h * force / total;
+            st.velocity += friction_impulse(st.velocity, 1.0 / total, h * friction) / total;
             // The carriage's stops, as the rapier rig's (`super::rig::stop_velocity`): the mass
             // matrix is diagonal, so the stop's impulse is `(m_c + N m_p) (w_stop - w)`.
             if let Some(w) = stop_velocity(st.travel, st.velocity, stops, h) {

@@ -56,6 +56,8 @@ pub enum Carriage {
         /// The joint's limits `[lower, upper]` on the carriage travel from its start (m): one-sided
         /// stops ([`stop_velocity`]); infinite bounds mean none.
         stops: [f64; 2],
+        /// Coulomb friction of the guide (N), its `<dynamics friction>` ([`friction_impulse`]).
+        friction: f64,
     },
 }
 
@@ -65,8 +67,22 @@ impl Carriage {
         Carriage::Free {
             mass,
             stops: [f64::NEG_INFINITY, f64::INFINITY],
+            friction: 0.0,
         }
     }
+}
+
+/// The impulse of Coulomb friction of bound `bound` (N s, the friction force times the step) on a
+/// coordinate moving at `w` (m/s or rad/s, after the step's other forces) with mobility `mobility`
+/// (the rate's change per unit impulse): the impulse that stops it, `-w / mobility`, where that is
+/// within the bound (sticking), else the bound against the motion (sliding). The velocity-level
+/// friction of rapier's contact solver, with one coefficient for sticking and sliding: no
+/// regularisation speed. 0 for a coordinate that nothing can move (`mobility` 0).
+pub fn friction_impulse(w: f64, mobility: f64, bound: f64) -> f64 {
+    if mobility <= 0.0 || bound <= 0.0 {
+        return 0.0;
+    }
+    (-w / mobility).clamp(-bound, bound)
 }
 
 /// The velocity at which a coordinate at `s` (m) moving at `w` (m/s, after the step's forces)
@@ -102,6 +118,9 @@ pub struct RigSpec {
     /// Viscous damping of each pinion's joint (N m s/rad): the URDF's `<dynamics damping>`, a
     /// torque `-c w` about the axis.
     pub pinion_damping: f64,
+    /// Coulomb friction of each pinion's joint (N m): the URDF's `<dynamics friction>`
+    /// ([`friction_impulse`]).
+    pub pinion_friction: f64,
     /// Carriage.
     pub carriage: Carriage,
     /// Carriage travel along the rack at the start, a whole number of pitches (m): where on
@@ -184,6 +203,14 @@ pub struct RapierRig {
     cache: Option<CacheLimits>,
     /// The multibody's stepper (module doc).
     stepper: Stepper,
+}
+
+/// The velocity-level limits of one step of the [`Stepper`]: the carriage's stops (its body
+/// index and `[lower, upper]` travel) and the joints' Coulomb friction (a body index, the row of
+/// its motion, the friction force or torque).
+struct Limits {
+    stop: Option<(usize, [f64; 2])>,
+    friction: Vec<(usize, usize, f64)>,
 }
 
 /// The rig's multibody stepped through rapier's multibody API (module doc).
@@ -353,7 +380,7 @@ impl Stepper {
     /// `d^T M^-1 d lambda`, so `lambda = (w_stop - w) / (d^T M^-1 d)`, and the force is
     /// `lambda / h` (Lagrange: `d lambda` is the generalized impulse of a force along X on the
     /// body).
-    fn step(&mut self, world: &mut PhysicsWorld, h: f64, stop: Option<(usize, [f64; 2])>) -> f64 {
+    fn step(&mut self, world: &mut PhysicsWorld, h: f64, limits: &Limits) -> f64 {
         let bodies = &world.bodies;
         let mb = world
             .multibody_joints
@@ -372,26 +399,20 @@ impl Stepper {
             .gemv(1.0, &self.inverse_mass, &self.force, 0.0);
         mb.generalized_velocity_mut()
             .axpy(h, &self.acceleration, 1.0);
+        // Joint friction, then the stops: each an impulse along one body's row.
+        for &(body, row, force) in &limits.friction {
+            let (_, w) = self.motion(mb, body, row);
+            let (entries, mobility) = self.row(body, row);
+            let lambda = friction_impulse(w, mobility, force * h);
+            self.apply_impulse(mb, &entries, lambda);
+        }
         let mut stop_force = 0.0;
-        if let Some((body, stops)) = stop {
+        if let Some((body, stops)) = limits.stop {
             let (s, w) = self.motion(mb, body, 0);
             if let Some(target) = stop_velocity(s, w, stops, h) {
-                let row: Vec<(usize, f64)> = self.jacobians[body]
-                    .entries
-                    .iter()
-                    .filter(|e| e.row == 0)
-                    .map(|e| (e.dof, e.value))
-                    .collect();
-                let mobility: f64 = row
-                    .iter()
-                    .flat_map(|&(a, da)| row.iter().map(move |&(b, db)| (a, da, b, db)))
-                    .map(|(a, da, b, db)| da * self.inverse_mass[(a, b)] * db)
-                    .sum();
+                let (entries, mobility) = self.row(body, 0);
                 let lambda = (target - w) / mobility;
-                let mut v = mb.generalized_velocity_mut();
-                for &(b, db) in &row {
-                    v.axpy(lambda * db, &self.inverse_mass.column(b), 1.0);
-                }
+                self.apply_impulse(mb, &entries, lambda);
                 stop_force = lambda / h;
             }
         }
@@ -403,6 +424,33 @@ impl Stepper {
             *d += h * v;
         }
         stop_force
+    }
+
+    /// Body `body`'s row `row` of its Jacobian as `(dof, value)` entries `d`, and its mobility
+    /// `d^T M^-1 d`: a generalized impulse `d lambda` changes the body's rate along the row by
+    /// `d^T M^-1 d lambda` (Lagrange: `d lambda` is the generalized impulse of a force or torque
+    /// `lambda` along the row on the body).
+    fn row(&self, body: usize, row: usize) -> (Vec<(usize, f64)>, f64) {
+        let entries: Vec<(usize, f64)> = self.jacobians[body]
+            .entries
+            .iter()
+            .filter(|e| e.row == row)
+            .map(|e| (e.dof, e.value))
+            .collect();
+        let mobility = entries
+            .iter()
+            .flat_map(|&(a, da)| entries.iter().map(move |&(b, db)| (a, da, b, db)))
+            .map(|(a, da, b, db)| da * self.inverse_mass[(a, b)] * db)
+            .sum();
+        (entries, mobility)
+    }
+
+    /// `v <- v + M^-1 d lambda` for the row `d` ([`Self::row`]).
+    fn apply_impulse(&self, mb: &mut Multibody, entries: &[(usize, f64)], lambda: f64) {
+        let mut v = mb.generalized_velocity_mut();
+        for &(b, db) in entries {
+            v.axpy(lambda * db, &self.inverse_mass.column(b), 1.0);
+        }
     }
 
     /// The pending displacement into rapier's joint coordinates, rapier's forward kinematics of
@@ -601,11 +649,30 @@ impl RapierRig {
     /// rapier's multibody API (module doc). After [`Self::sync_bodies`], `self.world.step()`
     /// takes the same step through rapier's pipeline.
     pub fn integrate(&mut self) {
-        let stop = match (self.spec.carriage, self.carriage_index) {
-            (Carriage::Free { stops, .. }, Some(c)) => Some((c, stops)),
-            _ => None,
+        let mut limits = Limits {
+            stop: None,
+            friction: Vec::new(),
         };
-        self.stop_force = self.stepper.step(&mut self.world, self.spec.substep, stop);
+        if let (
+            Carriage::Free {
+                stops, friction, ..
+            },
+            Some(c),
+        ) = (self.spec.carriage, self.carriage_index)
+        {
+            limits.stop = Some((c, stops));
+            if friction > 0.0 {
+                limits.friction.push((c, 0, friction));
+            }
+        }
+        if self.spec.pinion_friction > 0.0 {
+            for &p in &self.pinion_index {
+                limits.friction.push((p, 5, self.spec.pinion_friction));
+            }
+        }
+        self.stop_force = self
+            .stepper
+            .step(&mut self.world, self.spec.substep, &limits);
     }
 
     /// Puts the rig's state into the world's joints and bodies: the displacement of the steps

@@ -91,6 +91,10 @@ pub struct PinionLayout {
     pub inertia: f64,
     /// Viscous damping of one pinion's joint, its `<dynamics damping>` (N m s/rad).
     pub damping: f64,
+    /// Coulomb friction of one pinion's joint, its `<dynamics friction>` (N m).
+    pub friction: f64,
+    /// Coulomb friction of `carriage_guide`, its `<dynamics friction>` (N).
+    pub guide_friction: f64,
 }
 
 impl PinionLayout {
@@ -141,6 +145,8 @@ impl PinionLayout {
             mass: 0.0,
             inertia: 0.0,
             damping: 0.0,
+            friction: 0.0,
+            guide_friction: g.friction,
         };
         let mut first: Option<(DVec3, DVec3)> = None;
         for k in 1.. {
@@ -184,6 +190,7 @@ impl PinionLayout {
                     layout.mass = mass;
                     layout.inertia = inertia;
                     layout.damping = j.damping;
+                    layout.friction = j.friction;
                 }
                 Some((axis_1, centre_1)) => {
                     let d = centre - centre_1;
@@ -204,10 +211,11 @@ impl PinionLayout {
                     } else if (mass - layout.mass).abs() > 1e-9 * layout.mass
                         || (inertia - layout.inertia).abs() > 1e-9 * layout.inertia
                         || (j.damping - layout.damping).abs() > 1e-9 * layout.damping
+                        || (j.friction - layout.friction).abs() > 1e-9 * layout.friction
                     {
                         Some(format!(
-                            "mass {mass} kg, inertia {inertia} kg m^2 and joint damping {} N m s/rad differ from pinion 1's; the gear subsystem takes identical pinions",
-                            j.damping
+                            "mass {mass} kg, inertia {inertia} kg m^2, joint damping {} N m s/rad and friction {} N m differ from pinion 1's; the gear subsystem takes identical pinions",
+                            j.damping, j.friction
                         ))
                     } else {
                         None
@@ -438,9 +446,11 @@ impl GearDrive {
             pinion_mass: layout.mass,
             pinion_inertia: layout.inertia,
             pinion_damping: layout.damping,
+            pinion_friction: layout.friction,
             carriage: Carriage::Free {
                 mass: carriage_mass,
                 stops,
+                friction: layout.guide_friction,
             },
             substep: h / subcycles as f64,
             start_travel: 0.0,

@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 use rapier3d_f64::prelude::*;
 
 use super::drawworks::{DrawworksDrive, Drum};
-use super::error::{PrototypeError, UrdfError, UrdfErrorKind};
+use super::error::{PrototypeError, UrdfError};
 use super::gear_drive::{CarriageStart, GearDrive, GearParams, PinionLayout, motor_senses};
 use super::settings::Settings;
 use super::string::StringElements;
@@ -128,6 +128,15 @@ pub(crate) struct AxialBody {
     pub drag: f64,
 }
 
+/// Coulomb friction between two axial bodies (indices into the body list) on an axis-locked
+/// joint, its `<dynamics friction>` (N).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AxialFriction {
+    pub parent: usize,
+    pub child: usize,
+    pub force: f64,
+}
+
 /// A spring-damper between two axial bodies (indices into the body list), the parent above.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct AxialSpring {
@@ -177,6 +186,15 @@ pub struct PrototypeModel {
     pub(crate) start_z: Vec<f64>,
     /// The carriage is a kinematic body (the ideal drive or the gear subsystem moves it).
     pub(crate) kinematic_carriage: bool,
+    /// `1 / m` of each body that the forces move, 0 for the fixed ground and a kinematic
+    /// carriage (kg^-1).
+    pub(crate) inverse_mass: Vec<f64>,
+    /// Coulomb friction on the carriage's travel along the rack (N): `carriage_guide`'s and the
+    /// rigidly eliminated pinions' joints' (`<dynamics friction>`); 0 where the gear subsystem
+    /// carries them.
+    pub(crate) guide_friction: f64,
+    /// Coulomb friction of the other axis-locked joints.
+    pub(crate) frictions: Vec<AxialFriction>,
     /// Body indices of the mast's nodes from the base up, the top node (the rack's body) last;
     /// empty for a rigid derrick.
     pub(crate) mast: Vec<usize>,
@@ -527,21 +545,35 @@ impl PrototypeModel {
                 });
             }
         }
+        let guide_joint = joint(names::CARRIAGE_GUIDE)?;
+        // Coulomb friction (`<dynamics friction>`, `gear::rig::friction_impulse`): the guide's on
+        // the carriage's travel along the rack (`guide_friction`, with the rigidly eliminated
+        // pinions' reflected onto it, `T_f |dq/dq_d|` by virtual work); every other axis-locked
+        // joint's between its two bodies; the gear subsystem carries the guide's and the
+        // pinions' where it runs.
+        let mut guide_friction = 0.0;
+        let mut frictions = Vec::new();
         for (k, j) in rapier.tree.joints.iter().enumerate() {
             let built = &rapier.joints[k];
+            let in_gear = params.gear.is_some();
             if j.friction > 0.0 {
-                return Err(UrdfError {
-                    file: file.to_owned(),
-                    kind: UrdfErrorKind::NotARig {
-                        element: "joint",
-                        name: j.name.clone(),
-                        reason: format!(
-                            "<dynamics friction=\"{}\"> is not modelled by the prototype yet; remove it (docs/urdf.md, \"Editing a rig's URDF\")",
-                            j.friction
-                        ),
-                    },
+                match built.realisation {
+                    JointRealisation::AxisLocked if k == guide_joint && !in_gear => {
+                        guide_friction += j.friction;
+                    }
+                    JointRealisation::AxisLocked if k == guide_joint => {}
+                    JointRealisation::AxisLocked => frictions.push(AxialFriction {
+                        parent: index[&built.parent_body],
+                        child: index[&built.child_body],
+                        force: j.friction,
+                    }),
+                    JointRealisation::Eliminated { driver, ratio }
+                        if driver == guide_joint && !in_gear =>
+                    {
+                        guide_friction += j.friction * ratio.abs();
+                    }
+                    _ => {}
                 }
-                .into());
             }
             // A joint's damping on the degree of freedom that realises it: its own where it is
             // axis-locked; where a rigid mimic eliminated it, reflected onto the driver as
@@ -565,8 +597,7 @@ impl PrototypeModel {
                 });
             }
         }
-        let guide = joint(names::CARRIAGE_GUIDE)?;
-        let [lo, hi] = rapier.tree.joints[guide]
+        let [lo, hi] = rapier.tree.joints[guide_joint]
             .limits
             .unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
         // The carriage starts at the rack end the operation moves away from (the dynamics do not
@@ -688,6 +719,18 @@ impl PrototypeModel {
         integration.max_ccd_substeps = 0;
         // The ideal drive moves the carriage; so does the gear subsystem (`step.rs`).
         let kinematic_carriage = params.drive == Drive::Prescribed || params.gear.is_some();
+        let inverse_mass = bodies
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let moved = kinematic_carriage && i == carriage;
+                if rapier.world.bodies[b.handle].is_dynamic() && !moved {
+                    1.0 / b.mass
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         let torsion = Torsion::new(
             &rapier.world.bodies,
             node_body[1..].iter().map(|&b| bodies[b].handle).collect(),
@@ -713,6 +756,9 @@ impl PrototypeModel {
             travel,
             start_z,
             kinematic_carriage,
+            inverse_mass,
+            guide_friction,
+            frictions,
             mast,
             rail_start,
             motor_senses,

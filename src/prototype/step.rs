@@ -33,7 +33,7 @@ use super::error::PrototypeError;
 use super::gear_drive::RackMotion;
 use super::model::{Drive, PrototypeModel, Start};
 use super::state::PrototypeState;
-use crate::gear::rig::stop_velocity;
+use crate::gear::rig::{friction_impulse, stop_velocity};
 use crate::results::Record;
 use crate::results::channels::{GEAR_CHANNELS, prototype_channels};
 use crate::scenario::Operation;
@@ -126,11 +126,24 @@ impl PrototypeState {
         // velocity and acceleration are the weighted nodes'; a force on the rack loads them
         // with the same weights.
         let rail = m.rail(st.travel);
-        let on_rail = |x: &[f64], origin: Option<&[f64]>| -> f64 {
+        let inv = &m.inverse_mass;
+        // `sum_k w_k x_k` over the rail's nodes: with `scale`, `x_k s_k` (`s` the inverse masses:
+        // the nodes' accelerations under forces `x`); with `origin`, `x_k - o_k`.
+        let on_rail = |x: &[f64], scale: Option<&[f64]>, origin: bool| -> f64 {
             rail.iter()
-                .filter_map(|&(n, w)| n.map(|n| w * (x[n] - origin.map_or(0.0, |o| o[n]))))
+                .filter_map(|&(n, w)| {
+                    n.map(|n| {
+                        let o = if origin { st.start_z[n] } else { 0.0 };
+                        w * (x[n] - o) * scale.map_or(1.0, |s| s[n])
+                    })
+                })
                 .sum()
         };
+        // The rail point's acceleration per newton on it, `sum_k w_k^2 / m_k`.
+        let rail_mobility: f64 = rail
+            .iter()
+            .filter_map(|&(n, w)| n.map(|n| w * w * inv[n]))
+            .sum();
         match m.params.drive {
             Drive::Prescribed => {
                 let op = m.params.operation;
@@ -177,15 +190,9 @@ impl PrototypeState {
                         for (t, sense) in torques.iter_mut().zip(&m.motor_senses).take(engaged) {
                             *t = sense * st.motor_torque;
                         }
-                        let dynamic = |n: usize| bodies[m.bodies[n].handle].is_dynamic();
-                        let nodes = || {
-                            rail.iter().filter_map(|&(n, w)| {
-                                n.filter(|&n| dynamic(n)).map(|n| (n, w, m.bodies[n].mass))
-                            })
-                        };
                         let rack = RackMotion {
-                            accel: nodes().map(|(n, w, mass)| w * st.f[n] / mass).sum(),
-                            mobility: nodes().map(|(_, w, mass)| w * w / mass).sum(),
+                            accel: on_rail(&st.f, Some(inv), false),
+                            mobility: rail_mobility,
                             mass: m_c,
                         };
                         drive.advance(gear, st.f[c], rack, &torques)?;
@@ -223,6 +230,46 @@ impl PrototypeState {
                 st.f[m.rack] -= dw.hoist.derrick_load(w);
             }
         }
+        // Coulomb friction (`gear::rig::friction_impulse`): on the carriage's travel along the
+        // rack where the rack is, then on the other axis-locked joints, each on the velocities the
+        // forces so far would give (a kinematic body's is the one its drive set, and a joint that
+        // only kinematic or fixed bodies bound slides against the full friction force); before
+        // the stops, which hold whatever friction leaves (as in `gear::rig`).
+        let velocity = |i: usize, f: &[f64]| {
+            let rb = &bodies[m.bodies[i].handle];
+            if rb.is_kinematic() {
+                rb.linvel().z
+            } else {
+                st.v[i] + h * f[i] * inv[i]
+            }
+        };
+        let coulomb = |w: f64, mobility: f64, force: f64| {
+            if mobility > 0.0 {
+                friction_impulse(w, mobility, h * force) / h
+            } else {
+                -force * w.signum() * f64::from(u8::from(w != 0.0))
+            }
+        };
+        if m.guide_friction > 0.0 {
+            let w = velocity(c, &st.f)
+                - rail
+                    .iter()
+                    .filter_map(|&(n, w)| n.map(|n| w * velocity(n, &st.f)))
+                    .sum::<f64>();
+            let friction = coulomb(w, inv[c] + rail_mobility, m.guide_friction);
+            st.f[c] += friction;
+            for &(n, w) in &rail {
+                if let Some(n) = n {
+                    st.f[n] -= w * friction;
+                }
+            }
+        }
+        for fr in &m.frictions {
+            let w = velocity(fr.child, &st.f) - velocity(fr.parent, &st.f);
+            let friction = coulomb(w, inv[fr.child] + inv[fr.parent], fr.force);
+            st.f[fr.child] += friction;
+            st.f[fr.parent] -= friction;
+        }
         st.stop_force = match &st.gear {
             Some(gear) => gear.mean_stop_force,
             None if m.kinematic_carriage => 0.0,
@@ -232,24 +279,11 @@ impl PrototypeState {
                 // (`gear::rig::stop_velocity`) on the relative coordinate, whose mobility is
                 // `1/m_c + sum_k w_k^2 / m_k` over the rail's mast nodes (0 on a rigid
                 // derrick).
-                let dynamic = |n: usize| bodies[m.bodies[n].handle].is_dynamic();
-                let inv_rack: f64 = rail
-                    .iter()
-                    .filter_map(|&(n, w)| {
-                        n.filter(|&n| dynamic(n)).map(|n| w * w / m.bodies[n].mass)
-                    })
-                    .sum();
-                let rack_accel: f64 = rail
-                    .iter()
-                    .filter_map(|&(n, w)| {
-                        n.filter(|&n| dynamic(n))
-                            .map(|n| w * st.f[n] / m.bodies[n].mass)
-                    })
-                    .sum();
-                let s = (st.z[c] - st.start_z[c]) - on_rail(&st.z, Some(&st.start_z));
-                let w = (st.v[c] - on_rail(&st.v, None)) + h * (st.f[c] / m_c - rack_accel);
+                let s = (st.z[c] - st.start_z[c]) - on_rail(&st.z, None, true);
+                let w = (st.v[c] - on_rail(&st.v, None, false))
+                    + h * (st.f[c] * inv[c] - on_rail(&st.f, Some(inv), false));
                 stop_velocity(s, w, m.travel, h)
-                    .map_or(0.0, |target| (target - w) / (h * (1.0 / m_c + inv_rack)))
+                    .map_or(0.0, |target| (target - w) / (h * (inv[c] + rail_mobility)))
             }
         };
         if st.gear.is_none() {
