@@ -20,12 +20,9 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// A fresh scratch folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("rackdrill-urdf-edits-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh scratch folder for one test, removed when dropped.
+fn scratch() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
 }
 
 /// The rig of the shipped scenario `name` written by `rackdrill urdf --rig-only --out`, its URDF
@@ -126,9 +123,9 @@ fn mean_after(out: &RunOutput, name: &str, from: f64) -> f64 {
 /// - the run reports it: `carriage_stop_force_max` at least the mean's magnitude.
 #[test]
 fn a_carriage_limit_inside_the_hoist_stops_the_carriage() {
-    let dir = scratch("limit");
+    let dir = scratch();
     let scenario = edited_rig(
-        &dir,
+        dir.path(),
         "tripping_three_pinions.toml",
         |t| {
             replace_after(
@@ -197,16 +194,16 @@ fn a_carriage_limit_inside_the_hoist_stops_the_carriage() {
 /// the negative of an unreversed one's mesh force (within 1 %).
 #[test]
 fn a_reversed_pinion_axis_is_a_motor_pushing_the_other_way() {
-    let dir = scratch("reversed");
+    let dir = scratch();
     let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
     let unedited = edited_rig(
-        &dir.join("unedited"),
+        &dir.path().join("unedited"),
         "tripping_out.toml",
         |t| format!("{t}\n"),
         engage_all,
     );
     let reversed = edited_rig(
-        &dir.join("reversed"),
+        &dir.path().join("reversed"),
         "tripping_out.toml",
         |t| {
             replace_after(
@@ -251,9 +248,9 @@ fn a_reversed_pinion_axis_is_a_motor_pushing_the_other_way() {
 /// gear table, so the file may not say another.
 #[test]
 fn a_pinion_off_the_pitch_line_is_an_input_error() {
-    let dir = scratch("off-line");
+    let dir = scratch();
     let scenario = edited_rig(
-        &dir,
+        dir.path(),
         "tripping_three_pinions.toml",
         |t| {
             replace_after(
@@ -293,16 +290,21 @@ fn a_pinion_off_the_pitch_line_is_an_input_error() {
 /// read 1.4 % and 4.7 % low; over 10..30 s (six periods of the string's 0.30 Hz mode) the
 /// `mesh_spring` one still read 3.6 % low, with its mean hook load 7.3 kN lower: this
 /// correction.
-fn torque_rise(name: &str, edit: impl Fn(&str) -> String) -> Vec<(GearCoupling, f64)> {
-    let dir = scratch(name);
+fn torque_rise(edit: impl Fn(&str) -> String) -> Vec<(GearCoupling, f64)> {
+    let dir = scratch();
     let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
     let plain = edited_rig(
-        &dir.join("plain"),
+        &dir.path().join("plain"),
         "tripping_out.toml",
         |t| format!("{t}\n"),
         engage_all,
     );
-    let edited = edited_rig(&dir.join("edited"), "tripping_out.toml", edit, engage_all);
+    let edited = edited_rig(
+        &dir.path().join("edited"),
+        "tripping_out.toml",
+        edit,
+        engage_all,
+    );
     [GearCoupling::Rigid, GearCoupling::MeshSpring]
         .into_iter()
         .map(|coupling| {
@@ -361,7 +363,7 @@ fn joint_dynamics_are_taken_from_the_motors() {
         ("guide-friction", Box::new(guide), 200_000.0 * 0.25 / 8.0),
     ];
     for (name, edit, expected) in cases {
-        for (coupling, rise) in torque_rise(name, edit) {
+        for (coupling, rise) in torque_rise(edit) {
             eprintln!("{name}, {coupling:?}: torque rise {rise} N m (closed form {expected} N m)");
             assert!(
                 (rise / expected - 1.0).abs() < 0.02,
@@ -380,9 +382,9 @@ fn joint_dynamics_are_taken_from_the_motors() {
 #[test]
 fn guide_friction_holds_what_it_can() {
     for (friction, holds) in [(600_000.0, true), (200_000.0, false)] {
-        let dir = scratch(&format!("stick-{friction}"));
+        let dir = scratch();
         let scenario = edited_rig(
-            &dir,
+            dir.path(),
             "tripping_three_pinions.toml",
             |t| {
                 replace_after(
