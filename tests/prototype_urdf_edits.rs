@@ -73,6 +73,34 @@ fn edited_rig(
 /// An edit of a URDF's text.
 type Edit = dyn Fn(&str) -> String;
 
+/// The three-pinion rig (`tripping_three_pinions.toml`) written under `dir` with the first `from`
+/// after `anchor` in its URDF replaced by `to`: the scenario's path.
+fn three_pinion_rig(dir: &Path, anchor: &str, from: &str, to: &str) -> PathBuf {
+    edited_rig(
+        dir,
+        "tripping_three_pinions.toml",
+        |t| replace_after(t, anchor, from, to),
+        |s| s.to_owned(),
+    )
+}
+
+/// The reference rig (`tripping_out.toml`) with all 8 motors engaged, written under `dir` twice:
+/// unedited (its URDF text rewritten as it is, with a trailing newline) and with `edit` made to
+/// its URDF. The two scenarios' paths.
+fn reference_pair(dir: &Path, edit: impl Fn(&str) -> String) -> (PathBuf, PathBuf) {
+    let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
+    let plain = |t: &str| format!("{t}\n");
+    (
+        edited_rig(
+            &dir.join("unedited"),
+            "tripping_out.toml",
+            plain,
+            engage_all,
+        ),
+        edited_rig(&dir.join("edited"), "tripping_out.toml", edit, engage_all),
+    )
+}
+
 /// `text` with the first occurrence of `from` after `anchor` replaced by `to`.
 fn replace_after(text: &str, anchor: &str, from: &str, to: &str) -> String {
     let start = text.find(anchor).expect("anchor in the URDF");
@@ -124,18 +152,11 @@ fn mean_after(out: &RunOutput, name: &str, from: f64) -> f64 {
 #[test]
 fn a_carriage_limit_inside_the_hoist_stops_the_carriage() {
     let dir = scratch();
-    let scenario = edited_rig(
+    let scenario = three_pinion_rig(
         dir.path(),
-        "tripping_three_pinions.toml",
-        |t| {
-            replace_after(
-                t,
-                "name=\"carriage_guide\"",
-                "upper=\"15\"",
-                "upper=\"-12\"",
-            )
-        },
-        |s| s.to_owned(),
+        "name=\"carriage_guide\"",
+        "upper=\"15\"",
+        "upper=\"-12\"",
     );
     let s = Scenario::load(&scenario).unwrap();
     let (t_max, r, m_t, g) = (120_000.0, 0.27, s.rig.top_drive_mass, 9.81);
@@ -195,26 +216,14 @@ fn a_carriage_limit_inside_the_hoist_stops_the_carriage() {
 #[test]
 fn a_reversed_pinion_axis_is_a_motor_pushing_the_other_way() {
     let dir = scratch();
-    let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
-    let unedited = edited_rig(
-        &dir.path().join("unedited"),
-        "tripping_out.toml",
-        |t| format!("{t}\n"),
-        engage_all,
-    );
-    let reversed = edited_rig(
-        &dir.path().join("reversed"),
-        "tripping_out.toml",
-        |t| {
-            replace_after(
-                t,
-                "name=\"pinion_1_joint\"",
-                "<axis xyz=\"1 0 0\"/>",
-                "<axis xyz=\"-1 0 0\"/>",
-            )
-        },
-        engage_all,
-    );
+    let (unedited, reversed) = reference_pair(dir.path(), |t| {
+        replace_after(
+            t,
+            "name=\"pinion_1_joint\"",
+            "<axis xyz=\"1 0 0\"/>",
+            "<axis xyz=\"-1 0 0\"/>",
+        )
+    });
     for coupling in [GearCoupling::Rigid, GearCoupling::MeshSpring] {
         let go = |path: &Path| {
             let s = Scenario::load(path).unwrap();
@@ -249,18 +258,11 @@ fn a_reversed_pinion_axis_is_a_motor_pushing_the_other_way() {
 #[test]
 fn a_pinion_off_the_pitch_line_is_an_input_error() {
     let dir = scratch();
-    let scenario = edited_rig(
+    let scenario = three_pinion_rig(
         dir.path(),
-        "tripping_three_pinions.toml",
-        |t| {
-            replace_after(
-                t,
-                "name=\"pinion_2_joint\"",
-                "<origin xyz=\"0 0 ",
-                "<origin xyz=\"0 0.01 ",
-            )
-        },
-        |s| s.to_owned(),
+        "name=\"pinion_2_joint\"",
+        "<origin xyz=\"0 0 ",
+        "<origin xyz=\"0 0.01 ",
     );
     let out = rackdrill(&[
         "run",
@@ -292,19 +294,7 @@ fn a_pinion_off_the_pitch_line_is_an_input_error() {
 /// correction.
 fn torque_rise(edit: impl Fn(&str) -> String) -> Vec<(GearCoupling, f64)> {
     let dir = scratch();
-    let engage_all = |s: &str| s.replace("engaged_motors = 4 ", "engaged_motors = 8 ");
-    let plain = edited_rig(
-        &dir.path().join("plain"),
-        "tripping_out.toml",
-        |t| format!("{t}\n"),
-        engage_all,
-    );
-    let edited = edited_rig(
-        &dir.path().join("edited"),
-        "tripping_out.toml",
-        edit,
-        engage_all,
-    );
+    let (plain, edited) = reference_pair(dir.path(), edit);
     [GearCoupling::Rigid, GearCoupling::MeshSpring]
         .into_iter()
         .map(|coupling| {
@@ -383,20 +373,13 @@ fn joint_dynamics_are_taken_from_the_motors() {
 fn guide_friction_holds_what_it_can() {
     for (friction, holds) in [(600_000.0, true), (200_000.0, false)] {
         let dir = scratch();
-        let scenario = edited_rig(
+        let scenario = three_pinion_rig(
             dir.path(),
-            "tripping_three_pinions.toml",
-            |t| {
-                replace_after(
-                    t,
-                    "name=\"carriage_guide\"",
-                    "<axis xyz=\"0 0 1\"/>",
-                    &format!(
-                        "<axis xyz=\"0 0 1\"/>\n    <dynamics damping=\"0\" friction=\"{friction}\"/>"
-                    ),
-                )
-            },
-            |s| s.to_owned(),
+            "name=\"carriage_guide\"",
+            "<axis xyz=\"0 0 1\"/>",
+            &format!(
+                "<axis xyz=\"0 0 1\"/>\n    <dynamics damping=\"0\" friction=\"{friction}\"/>"
+            ),
         );
         let s = Scenario::load(&scenario).unwrap();
         for coupling in [GearCoupling::Rigid, GearCoupling::MeshSpring] {
