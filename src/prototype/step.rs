@@ -4,8 +4,10 @@
 //! One rapier step is one substep `h` (`num_solver_iterations = 1`), so every force element is
 //! re-evaluated each substep. Rapier integrates symplectic Euler: `v += h F/m`, then
 //! `z += h v`. The order in a substep: read z, v; evaluate the force elements
-//! (`PrototypeModel::axial_forces`) and the drive; apply them, with the torsional elements
-//! (`torsion.rs`); step; check the state.
+//! (`PrototypeModel::axial_forces`) and the drive, the drive's reaction on the rack where the
+//! carriage is (`PrototypeModel::rail`); the joints' Coulomb friction and the carriage's stops,
+//! velocity-level on the forces so far (`gear::rig::friction_impulse`, `stop_velocity`); apply
+//! them, with the torsional elements (`torsion.rs`); step; check the state.
 //!
 //! Rock (000 "Discussion"): `K_rock ROP` up on the bit while it moves down, nothing while it
 //! lifts off, at the substep's end velocity ([`rock_force`]).
