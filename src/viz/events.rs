@@ -18,6 +18,8 @@ pub struct Event {
 
 /// The events of a run:
 /// - the motors saturating and recovering (channel `motor_saturated`);
+/// - the carriage reaching and leaving its stops, the `carriage_guide` `<limit>` (channel
+///   `carriage_stop_force`: nonzero on a stop, down on the upper one, up on the lower one);
 /// - every change of the loaded flank of pinion k (channels `mesh_force_k`, outside 1 % of the
 ///   largest mesh force of any pinion, as [`crate::results::metrics::gear::record_metrics`]
 ///   counts them).
@@ -39,6 +41,27 @@ pub fn events(out: &RunOutput) -> Vec<Event> {
                 });
             }
             last = s;
+        }
+    }
+    if let Some(stop) = r.get("carriage_stop_force") {
+        let mut on = false;
+        for (&t, &f) in r.time.iter().zip(stop) {
+            if (f != 0.0) != on {
+                on = f != 0.0;
+                let which = if f < 0.0 { "upper" } else { "lower" };
+                ev.push(Event {
+                    time: t,
+                    level: if on { "WARN" } else { "INFO" },
+                    text: if on {
+                        format!(
+                            "{}: the carriage reaches its {which} stop (carriage_guide <limit>), {f:.0} N",
+                            out.model
+                        )
+                    } else {
+                        format!("{}: the carriage leaves its stop", out.model)
+                    },
+                });
+            }
         }
     }
     let forces: Vec<(usize, &[f64])> = (1..)
@@ -110,5 +133,26 @@ mod tests {
                 .any(|e| e.text.contains("pinion 1 changes flank to the coast"))
         );
         assert_eq!(ev.iter().filter(|e| e.level == "WARN").count(), 1);
+    }
+
+    /// The carriage on its upper stop from 0.1 to 0.3 s (a downward stop force), then off it:
+    /// one event each way, the first naming the upper stop and the force.
+    #[test]
+    fn the_carriage_on_its_stop() {
+        let out = run(
+            &[("carriage_stop_force", "N"), ("motor_saturated", "1")],
+            &[
+                [0.0, 0.0, 0.0],
+                [0.1, -5.0e5, 0.0],
+                [0.2, -4.9e5, 0.0],
+                [0.3, 0.0, 0.0],
+            ],
+        );
+        let ev = events(&out);
+        let times: Vec<f64> = ev.iter().map(|e| e.time).collect();
+        assert_eq!(times, [0.1, 0.3]);
+        assert!(ev[0].text.contains("upper stop") && ev[0].text.contains("-500000 N"));
+        assert_eq!(ev[0].level, "WARN");
+        assert!(ev[1].text.contains("leaves its stop"));
     }
 }
