@@ -726,12 +726,7 @@ pub fn prototype_substep(s: &Scenario) -> f64 {
         h = h.min(settings.derrick_mesh_max_substep);
     }
     // The flexible mast's highest mode (`DerrickParams::omega_max`), as the full fidelity has it.
-    let sdof = crate::analytical::derrick::DerrickParams::of(&s.rig.derrick, s.simulation.gravity);
-    let mast = crate::prototype::urdf_gen::DerrickParams::with_structural_damping(
-        sdof.mass,
-        sdof.stiffness,
-        crate::prototype::urdf_gen::MAST_LINKS,
-    );
+    let mast = crate::prototype::urdf_gen::DerrickParams::of(&s.rig.derrick);
     h = h.min(1.0 / mast.omega_max());
     s.simulation.time_step.map_or(h, |dt| dt.min(h))
 }

@@ -49,8 +49,8 @@ use rackdrill::prototype::{Fidelity, PrototypeError};
 use rackdrill::results::RunOutput;
 use rackdrill::scenario::{MassModel, Scenario, shipped};
 use rackdrill::validation::{
-    ATTRIBUTION_TOLERANCE, FULL_ELEMENTS, LOAD_SHARE_TOLERANCE, TABLE_2, TABLE_3,
-    VERIFICATION_TOLERANCE,
+    ATTRIBUTION_TOLERANCE, Comparison, FULL_ELEMENTS, LOAD_SHARE_TOLERANCE, PaperValues, TABLE_2,
+    TABLE_3, VERIFICATION_TOLERANCE,
 };
 use rayon::prelude::*;
 
@@ -80,7 +80,35 @@ struct Case {
     elements: Option<usize>,
     fidelity: Fidelity,
     gear_rig: GearRig,
-    metrics: &'static [(&'static str, f64, &'static str)],
+    metrics: Rows,
+}
+
+/// The metrics a case's run is compared by.
+enum Rows {
+    /// Each metric with the tolerance of the tightest row comparing it and that row's name.
+    Listed(&'static [(&'static str, f64, &'static str)]),
+    /// One of 000's tables and the validate case that compares it: each row's metric at the
+    /// paper's error (`docs/validation.md`, "Paper rows"), named by the row's kind.
+    Paper(
+        &'static str,
+        &'static [(&'static str, PaperValues, Comparison); 4],
+    ),
+}
+
+impl Rows {
+    /// `(metric, tolerance, row)` of each row.
+    fn rows(&self) -> Vec<(&'static str, f64, String)> {
+        match self {
+            Rows::Listed(rows) => rows.iter().map(|&(n, t, r)| (n, t, r.to_owned())).collect(),
+            Rows::Paper(case, table) => table
+                .iter()
+                .map(|(n, paper, kind)| {
+                    let kind = format!("{kind:?}").to_lowercase();
+                    (*n, paper.error, format!("{case} {kind}"))
+                })
+                .collect(),
+        }
+    }
 }
 
 /// The `tripping_out` validation rows' metrics, without a tolerance of their own.
@@ -92,7 +120,7 @@ const CASES: [Case; 5] = [
         elements: Some(FULL_ELEMENTS),
         fidelity: Fidelity::FULL,
         gear_rig: GearRig::Rapier,
-        metrics: &[
+        metrics: Rows::Listed(&[
             ("bha_peak_accel", ATTRIBUTION_TOLERANCE, NO_TOLERANCE),
             (
                 "time_to_steady_velocity",
@@ -101,7 +129,7 @@ const CASES: [Case; 5] = [
             ),
             ("steady_hook_load", ATTRIBUTION_TOLERANCE, NO_TOLERANCE),
             ("oscillation_frequency", ATTRIBUTION_TOLERANCE, NO_TOLERANCE),
-        ],
+        ]),
     },
     Case {
         file: "paper_tripping.toml",
@@ -109,16 +137,7 @@ const CASES: [Case; 5] = [
         fidelity: Fidelity::ADAMS,
         gear_rig: GearRig::Rapier,
         // 000 Table 3 as `docs/validation.md`, "Paper rows", reads it.
-        metrics: &[
-            (TABLE_3[0].0, TABLE_3[0].1.error, "paper_tripping paper"),
-            (TABLE_3[1].0, TABLE_3[1].1.error, "paper_tripping paper"),
-            (
-                TABLE_3[2].0,
-                TABLE_3[2].1.error,
-                "paper_tripping verification",
-            ),
-            (TABLE_3[3].0, TABLE_3[3].1.error, "paper_tripping paper"),
-        ],
+        metrics: Rows::Paper("paper_tripping", &TABLE_3),
     },
     Case {
         file: "drilling_start.toml",
@@ -126,20 +145,7 @@ const CASES: [Case; 5] = [
         fidelity: Fidelity::ADAMS,
         gear_rig: GearRig::Rapier,
         // 000 Table 2 as `docs/validation.md`, "Paper rows", reads it.
-        metrics: &[
-            (TABLE_2[0].0, TABLE_2[0].1.error, "paper_drilling paper"),
-            (TABLE_2[1].0, TABLE_2[1].1.error, "paper_drilling paper"),
-            (
-                TABLE_2[2].0,
-                TABLE_2[2].1.error,
-                "paper_drilling verification",
-            ),
-            (
-                TABLE_2[3].0,
-                TABLE_2[3].1.error,
-                "paper_drilling verification",
-            ),
-        ],
+        metrics: Rows::Paper("paper_drilling", &TABLE_2),
     },
     Case {
         file: "load_reversal.toml",
@@ -148,7 +154,7 @@ const CASES: [Case; 5] = [
         gear_rig: GearRig::Rapier,
         // The mesh forces of this run are compared by the load_reversal rows at 1 % and by the
         // gear_rig rows at 0.5 %: the smaller.
-        metrics: &[
+        metrics: Rows::Listed(&[
             (
                 "mesh_force_pull_max",
                 VERIFICATION_TOLERANCE,
@@ -174,7 +180,7 @@ const CASES: [Case; 5] = [
                 VERIFICATION_TOLERANCE,
                 "gear_rig verification",
             ),
-        ],
+        ]),
     },
     Case {
         file: "load_reversal.toml",
@@ -182,7 +188,7 @@ const CASES: [Case; 5] = [
         fidelity: Fidelity::SCENARIO,
         // The gear_rig rows' reference side (`src/validation/cases.rs`, `gear_rig`).
         gear_rig: GearRig::Planar,
-        metrics: &[
+        metrics: Rows::Listed(&[
             (
                 "mesh_force_pull_max",
                 VERIFICATION_TOLERANCE,
@@ -203,7 +209,7 @@ const CASES: [Case; 5] = [
                 VERIFICATION_TOLERANCE,
                 "gear_rig verification",
             ),
-        ],
+        ]),
     },
 ];
 
@@ -270,7 +276,7 @@ fn halving_the_string_coupling_and_mesh_steps_moves_every_row_under_a_tenth_of_i
         let subcycles = coarse.parameter("mesh_subcycles");
         assert!(subcycles.is_some_and(|n| n > 1.0), "{run}: subcycled");
         assert_eq!(fine.parameter("mesh_subcycles"), subcycles, "{run}");
-        for &(name, tolerance, row) in case.metrics {
+        for (name, tolerance, row) in case.metrics.rows() {
             let bound = SHARE_OF_TOLERANCE * tolerance;
             let (Some(a), Some(b)) = (value(coarse, name), value(fine, name)) else {
                 failures.push(format!("{run}: {name} has no value"));

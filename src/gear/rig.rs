@@ -203,14 +203,25 @@ pub struct RapierRig {
     cache: Option<CacheLimits>,
     /// The multibody's stepper (module doc).
     stepper: Stepper,
+    /// The stops and the joints' friction its steps apply.
+    limits: Limits,
 }
 
-/// The velocity-level limits of one step of the [`Stepper`]: the carriage's stops (its body
-/// index and `[lower, upper]` travel) and the joints' Coulomb friction (a body index, the row of
-/// its motion, the friction force or torque).
+/// The velocity-level limits of the [`Stepper`]'s steps, built once with the rig: the carriage's
+/// stops (its row and `[lower, upper]` travel) and the joints' Coulomb friction (a row and the
+/// friction force or torque).
 struct Limits {
-    stop: Option<(usize, [f64; 2])>,
-    friction: Vec<(usize, usize, f64)>,
+    stop: Option<(RowLimit, [f64; 2])>,
+    friction: Vec<(RowLimit, f64)>,
+}
+
+/// One body's row `row` of its Jacobian as `(dof, value)` entries `d` ([`Stepper::row_limit`]),
+/// with its mobility `d^T M^-1 d`: constant, as the Jacobians and the mass matrix are.
+struct RowLimit {
+    body: usize,
+    row: usize,
+    entries: Vec<(usize, f64)>,
+    mobility: f64,
 }
 
 /// The rig's multibody stepped through rapier's multibody API (module doc).
@@ -400,19 +411,17 @@ impl Stepper {
         mb.generalized_velocity_mut()
             .axpy(h, &self.acceleration, 1.0);
         // Joint friction, then the stops: each an impulse along one body's row.
-        for &(body, row, force) in &limits.friction {
-            let (_, w) = self.motion(mb, body, row);
-            let (entries, mobility) = self.row(body, row);
-            let lambda = friction_impulse(w, mobility, force * h);
-            self.apply_impulse(mb, &entries, lambda);
+        for (l, force) in &limits.friction {
+            let (_, w) = self.motion(mb, l.body, l.row);
+            let lambda = friction_impulse(w, l.mobility, force * h);
+            self.apply_impulse(mb, &l.entries, lambda);
         }
         let mut stop_force = 0.0;
-        if let Some((body, stops)) = limits.stop {
-            let (s, w) = self.motion(mb, body, 0);
-            if let Some(target) = stop_velocity(s, w, stops, h) {
-                let (entries, mobility) = self.row(body, 0);
-                let lambda = (target - w) / mobility;
-                self.apply_impulse(mb, &entries, lambda);
+        if let Some((l, stops)) = &limits.stop {
+            let (s, w) = self.motion(mb, l.body, l.row);
+            if let Some(target) = stop_velocity(s, w, *stops, h) {
+                let lambda = (target - w) / l.mobility;
+                self.apply_impulse(mb, &l.entries, lambda);
                 stop_force = lambda / h;
             }
         }
@@ -430,7 +439,7 @@ impl Stepper {
     /// `d^T M^-1 d`: a generalized impulse `d lambda` changes the body's rate along the row by
     /// `d^T M^-1 d lambda` (Lagrange: `d lambda` is the generalized impulse of a force or torque
     /// `lambda` along the row on the body).
-    fn row(&self, body: usize, row: usize) -> (Vec<(usize, f64)>, f64) {
+    fn row_limit(&self, body: usize, row: usize) -> RowLimit {
         let entries: Vec<(usize, f64)> = self.jacobians[body]
             .entries
             .iter()
@@ -442,7 +451,12 @@ impl Stepper {
             .flat_map(|&(a, da)| entries.iter().map(move |&(b, db)| (a, da, b, db)))
             .map(|(a, da, b, db)| da * self.inverse_mass[(a, b)] * db)
             .sum();
-        (entries, mobility)
+        RowLimit {
+            body,
+            row,
+            entries,
+            mobility,
+        }
     }
 
     /// `v <- v + M^-1 d lambda` for the row `d` ([`Self::row`]).
@@ -584,7 +598,32 @@ impl RapierRig {
         let stepper = Stepper::new(&mut world, first, 1 + usize::from(carriage.is_some()) + n)?;
         let index = |h| stepper.body_index(h).expect("a rig body on the multibody");
         let carriage_index = carriage.map(index);
-        let pinion_index = pinions.iter().map(|&h| index(h)).collect();
+        let pinion_index: Vec<usize> = pinions.iter().map(|&h| index(h)).collect();
+        // The carriage's stops and guide friction on its travel along X (row 0), each pinion's
+        // joint friction on its turn about Z (row 5).
+        let mut limits = Limits {
+            stop: None,
+            friction: Vec::new(),
+        };
+        if let (
+            Carriage::Free {
+                stops, friction, ..
+            },
+            Some(c),
+        ) = (spec.carriage, carriage_index)
+        {
+            limits.stop = Some((stepper.row_limit(c, 0), stops));
+            if friction > 0.0 {
+                limits.friction.push((stepper.row_limit(c, 0), friction));
+            }
+        }
+        if spec.pinion_friction > 0.0 {
+            for &p in &pinion_index {
+                limits
+                    .friction
+                    .push((stepper.row_limit(p, 5), spec.pinion_friction));
+            }
+        }
         Ok(RapierRig {
             spec,
             world,
@@ -600,6 +639,7 @@ impl RapierRig {
             time: 0.0,
             cache: None,
             stepper,
+            limits,
         })
     }
 
@@ -649,30 +689,9 @@ impl RapierRig {
     /// rapier's multibody API (module doc). After [`Self::sync_bodies`], `self.world.step()`
     /// takes the same step through rapier's pipeline.
     pub fn integrate(&mut self) {
-        let mut limits = Limits {
-            stop: None,
-            friction: Vec::new(),
-        };
-        if let (
-            Carriage::Free {
-                stops, friction, ..
-            },
-            Some(c),
-        ) = (self.spec.carriage, self.carriage_index)
-        {
-            limits.stop = Some((c, stops));
-            if friction > 0.0 {
-                limits.friction.push((c, 0, friction));
-            }
-        }
-        if self.spec.pinion_friction > 0.0 {
-            for &p in &self.pinion_index {
-                limits.friction.push((p, 5, self.spec.pinion_friction));
-            }
-        }
         self.stop_force = self
             .stepper
-            .step(&mut self.world, self.spec.substep, &limits);
+            .step(&mut self.world, self.spec.substep, &self.limits);
     }
 
     /// Puts the rig's state into the world's joints and bodies: the displacement of the steps

@@ -553,9 +553,9 @@ impl PrototypeModel {
         // pinions' where it runs.
         let mut guide_friction = 0.0;
         let mut frictions = Vec::new();
+        let in_gear = params.gear.is_some();
         for (k, j) in rapier.tree.joints.iter().enumerate() {
             let built = &rapier.joints[k];
-            let in_gear = params.gear.is_some();
             if j.friction > 0.0 {
                 match built.realisation {
                     JointRealisation::AxisLocked if k == guide_joint && !in_gear => {
@@ -582,7 +582,7 @@ impl PrototypeModel {
             // (it damps their joints itself, `gear::rig`).
             let (joint, damping) = match built.realisation {
                 JointRealisation::AxisLocked => (built, j.damping),
-                JointRealisation::Eliminated { driver, ratio } if params.gear.is_none() => {
+                JointRealisation::Eliminated { driver, ratio } if !in_gear => {
                     (&rapier.joints[driver], j.damping * ratio * ratio)
                 }
                 _ => continue,
@@ -672,38 +672,28 @@ impl PrototypeModel {
                     .filter(|i| *i != ground && !mast.contains(i))
                     .map(|i| buoyed(&bodies[i]))
                     .sum();
-                // The rig's load enters at the rail (`rail`), shared by the two nodes of the
-                // element there; mast element k carries the nodes' weights and shares from k up.
-                let share = |node: usize| {
-                    rail_weights(&mast, rail_start, params.rig.rack_length)
-                        .iter()
-                        .filter(|(n, _)| *n == Some(node))
-                        .map(|(_, w)| w)
-                        .sum::<f64>()
-                };
+                // The rig's load enters at the rail (`rail_weights`, here over the nodes' places
+                // in `mast`), shared by the two nodes of the element there: each node's load is
+                // its weight and its share; mast element k carries the nodes' loads from k up.
+                let places: Vec<usize> = (0..mast.len()).collect();
+                let rail = rail_weights(&places, rail_start, params.rig.rack_length);
+                let mut load: Vec<f64> = mast.iter().map(|&i| buoyed(&bodies[i])).collect();
+                for &(k, w) in rail.iter() {
+                    if let Some(k) = k {
+                        load[k] += w * on_rack;
+                    }
+                }
                 let mut drops = Vec::with_capacity(mast.len());
                 let mut drop = 0.0;
-                for k in 0..mast.len() {
-                    let carried: f64 = mast[k..]
-                        .iter()
-                        .map(|&i| buoyed(&bodies[i]) + on_rack * share(i))
-                        .sum();
-                    drop += carried / d.element_stiffness();
+                for (k, &node) in mast.iter().enumerate() {
+                    drop += load[k..].iter().sum::<f64>() / d.element_stiffness();
                     drops.push(drop);
+                    start_z[node] -= drop;
                 }
-                let rail_drop: f64 = rail_weights(&mast, rail_start, params.rig.rack_length)
-                    .iter()
-                    .filter_map(|(n, w)| {
-                        n.map(|n| {
-                            w * drops[mast.iter().position(|&m| m == n).expect("a mast node")]
-                        })
-                    })
-                    .sum();
+                // Everything on the rack but the mast moves with the rail.
+                let rail_drop = rail_sum(&rail, |k, w| w * drops[k]);
                 for (i, z) in start_z.iter_mut().enumerate() {
-                    if let Some(k) = mast.iter().position(|&m| m == i) {
-                        *z -= drops[k];
-                    } else if i != ground {
-                        // Everything on the rack but the mast: carried at the rail.
+                    if i != ground && !mast.contains(&i) {
                         *z -= rail_drop;
                     }
                 }
@@ -894,7 +884,7 @@ impl PrototypeModel {
 
     /// Where the rack meets the mast for the carriage at `travel` (m, from its start): the mast
     /// nodes of the element at the pinion row's height and their weights ([`rail_weights`]).
-    pub(crate) fn rail(&self, travel: f64) -> [(Option<usize>, f64); 2] {
+    pub(crate) fn rail(&self, travel: f64) -> Rail {
         if self.mast.is_empty() {
             return [(Some(self.rack), 1.0), (None, 0.0)];
         }
@@ -938,6 +928,27 @@ impl PrototypeModel {
     }
 }
 
+/// Where the rack meets the mast: two body indices (`None`: the ground) and their weights
+/// ([`rail_weights`]).
+pub(crate) type Rail = [(Option<usize>, f64); 2];
+
+/// `sum_k g(n_k, w_k)` over the rail's nodes `n_k` and weights `w_k`, the ground's left out: the
+/// rail point's displacement, velocity or acceleration from the nodes', its mobility
+/// `sum w_k^2 / m_k`.
+pub(crate) fn rail_sum(rail: &Rail, g: impl Fn(usize, f64) -> f64) -> f64 {
+    rail.iter().filter_map(|&(n, w)| n.map(|n| g(n, w))).sum()
+}
+
+/// The reaction on the rack of a force `force` on the carriage (N, up positive): `-w_k force`
+/// into each rail node's force in `f` (the ground's share goes to the ground).
+pub(crate) fn rail_react(rail: &Rail, f: &mut [f64], force: f64) {
+    for &(n, w) in rail {
+        if let Some(n) = n {
+            f[n] -= w * force;
+        }
+    }
+}
+
 /// The rack fixed along the mast (`docs/prototype.md`, "The mast"): a point at `height` (m) on a
 /// mast of `mast.len()` equal elements over `length` (m) moves with the element holding it, by
 /// its linear shape functions, `u = (1 - xi) u_k + xi u_{k+1}` with `xi` the point's place along
@@ -946,7 +957,7 @@ impl PrototypeModel {
 ///
 /// Source: the two-node bar element's shape functions (the mast's elements are bars, 000 §2.1's
 /// legs in parallel).
-pub(crate) fn rail_weights(mast: &[usize], height: f64, length: f64) -> [(Option<usize>, f64); 2] {
+pub(crate) fn rail_weights(mast: &[usize], height: f64, length: f64) -> Rail {
     let n = mast.len();
     let x = (height / length * n as f64).clamp(0.0, n as f64);
     let k = (x.floor() as usize).min(n - 1);

@@ -26,9 +26,8 @@ use super::settings::Settings;
 use super::state::PrototypeState;
 use super::string::StringElements;
 use super::torsion::TorsionParams;
-use super::urdf_gen::{DerrickParams, MAST_LINKS, RigParams, SPACING_PITCHES};
+use super::urdf_gen::{DerrickParams, RigParams, SPACING_PITCHES};
 use crate::analytical::chain::ChainParams;
-use crate::analytical::derrick::DerrickParams as DerrickSdof;
 use crate::analytical::drawworks::drum_loop;
 use crate::gear::GearMesh;
 use crate::results::RunOutput;
@@ -105,10 +104,9 @@ pub fn gear_params(s: &Scenario, fidelity: Fidelity) -> Result<Option<GearParams
 pub fn params(s: &Scenario, fidelity: Fidelity) -> Result<PrototypeParams, PrototypeError> {
     let d = &s.drillstring;
     let props = StringProperties::of(s);
-    let derrick = fidelity.flexible_derrick.then(|| {
-        let sdof = DerrickSdof::of(&s.rig.derrick, s.simulation.gravity);
-        DerrickParams::with_structural_damping(sdof.mass, sdof.stiffness, MAST_LINKS)
-    });
+    let derrick = fidelity
+        .flexible_derrick
+        .then(|| DerrickParams::of(&s.rig.derrick));
     let operation = s.operation;
     let drawworks = s
         .rig

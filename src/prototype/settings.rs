@@ -45,13 +45,15 @@ pub struct Settings {
     /// and the gear's cost fell by a third; at 1.0 the rows degraded (`docs/gears.md`, "Cost in
     /// the prototype", change 4).
     pub mesh_omega_h: f64,
-    /// Upper bound of the string substep h (s) where the derrick's spring and a compliant mesh
-    /// are both in the run; default 0.5 ms. The gear subsystem takes the rack's motion once per
-    /// string substep (explicitly, `gear_drive`), and with the derrick moving the rack the full
-    /// tripping case is not converged at 1 ms: halving the step moves its peak BHA acceleration
-    /// by 0.9 % and its time to steady velocity by 0.8 %, where from 0.5 ms to 0.25 ms they move
-    /// by 0.014 % and 0.038 %, under a tenth of the 1 % their attribution rows compare them at
-    /// (`tests/multirate.rs`; `docs/prototype.md`, "Convergence of the multirate stepping").
+    /// Upper bound of the string substep h (s) where the flexible mast and a compliant mesh are
+    /// both in the run; default 0.5 ms. The string world moves the rack once per string substep
+    /// (the gear subsystem evaluates its acceleration at every mesh subcycle,
+    /// `gear_drive::RackMotion`), and with the derrick moving the rack the full tripping case was
+    /// not converged at 1 ms (measured with 000 §2.1's single-degree-of-freedom derrick, before
+    /// the mast): halving the step moved its peak BHA acceleration by 0.9 % and its time to steady
+    /// velocity by 0.8 %, where from 0.5 ms to 0.25 ms they moved by 0.014 % and 0.038 %, under a
+    /// tenth of the 1 % their attribution rows compare them at (`tests/multirate.rs`, which the
+    /// mast passes at this bound; `docs/prototype.md`, "Convergence of the multirate stepping").
     pub derrick_mesh_max_substep: f64,
     /// Penetration at which the IMPACT law `F = k d^e` is linearised to estimate the largest
     /// mesh stiffness, `2 k e d^(e-1)` for two tooth pairs (m); default 10 um, the order of the

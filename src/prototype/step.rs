@@ -33,7 +33,7 @@ use rapier3d_f64::glamx::DVec3;
 
 use super::error::PrototypeError;
 use super::gear_drive::RackMotion;
-use super::model::{Drive, PrototypeModel, Start};
+use super::model::{Drive, PrototypeModel, Start, rail_react, rail_sum};
 use super::state::PrototypeState;
 use crate::gear::rig::{friction_impulse, stop_velocity};
 use crate::results::Record;
@@ -129,23 +129,8 @@ impl PrototypeState {
         // with the same weights.
         let rail = m.rail(st.travel);
         let inv = &m.inverse_mass;
-        // `sum_k w_k x_k` over the rail's nodes: with `scale`, `x_k s_k` (`s` the inverse masses:
-        // the nodes' accelerations under forces `x`); with `origin`, `x_k - o_k`.
-        let on_rail = |x: &[f64], scale: Option<&[f64]>, origin: bool| -> f64 {
-            rail.iter()
-                .filter_map(|&(n, w)| {
-                    n.map(|n| {
-                        let o = if origin { st.start_z[n] } else { 0.0 };
-                        w * (x[n] - o) * scale.map_or(1.0, |s| s[n])
-                    })
-                })
-                .sum()
-        };
         // The rail point's acceleration per newton on it, `sum_k w_k^2 / m_k`.
-        let rail_mobility: f64 = rail
-            .iter()
-            .filter_map(|&(n, w)| n.map(|n| w * w * inv[n]))
-            .sum();
+        let rail_mobility = rail_sum(&rail, |n, w| w * w * inv[n]);
         match m.params.drive {
             Drive::Prescribed => {
                 let op = m.params.operation;
@@ -193,7 +178,7 @@ impl PrototypeState {
                             *t = sense * st.motor_torque;
                         }
                         let rack = RackMotion {
-                            accel: on_rail(&st.f, Some(inv), false),
+                            accel: rail_sum(&rail, |n, w| w * st.f[n] * inv[n]),
                             mobility: rail_mobility,
                             mass: m_c,
                         };
@@ -208,11 +193,7 @@ impl PrototypeState {
                         st.f[c] += st.pinion_force;
                     }
                 }
-                for &(n, w) in &rail {
-                    if let Some(n) = n {
-                        st.f[n] -= w * st.pinion_force;
-                    }
-                }
+                rail_react(&rail, &mut st.f, st.pinion_force);
             }
             Drive::Drawworks(dw) => {
                 let drum = st
@@ -253,18 +234,10 @@ impl PrototypeState {
             }
         };
         if m.guide_friction > 0.0 {
-            let w = velocity(c, &st.f)
-                - rail
-                    .iter()
-                    .filter_map(|&(n, w)| n.map(|n| w * velocity(n, &st.f)))
-                    .sum::<f64>();
+            let w = velocity(c, &st.f) - rail_sum(&rail, |n, w| w * velocity(n, &st.f));
             let friction = coulomb(w, inv[c] + rail_mobility, m.guide_friction);
             st.f[c] += friction;
-            for &(n, w) in &rail {
-                if let Some(n) = n {
-                    st.f[n] -= w * friction;
-                }
-            }
+            rail_react(&rail, &mut st.f, friction);
         }
         for fr in &m.frictions {
             let w = velocity(fr.child, &st.f) - velocity(fr.parent, &st.f);
@@ -281,9 +254,10 @@ impl PrototypeState {
                 // (`gear::rig::stop_velocity`) on the relative coordinate, whose mobility is
                 // `1/m_c + sum_k w_k^2 / m_k` over the rail's mast nodes (0 on a rigid
                 // derrick).
-                let s = (st.z[c] - st.start_z[c]) - on_rail(&st.z, None, true);
-                let w = (st.v[c] - on_rail(&st.v, None, false))
-                    + h * (st.f[c] * inv[c] - on_rail(&st.f, Some(inv), false));
+                let s = (st.z[c] - st.start_z[c])
+                    - rail_sum(&rail, |n, w| w * (st.z[n] - st.start_z[n]));
+                let w = (st.v[c] - rail_sum(&rail, |n, w| w * st.v[n]))
+                    + h * (st.f[c] * inv[c] - rail_sum(&rail, |n, w| w * st.f[n] * inv[n]));
                 stop_velocity(s, w, m.travel, h)
                     .map_or(0.0, |target| (target - w) / (h * (inv[c] + rail_mobility)))
             }
@@ -292,11 +266,7 @@ impl PrototypeState {
             st.f[c] += st.stop_force;
         }
         // The stop's reaction is on the rack (the gear subsystem's stop acted on its carriage).
-        for &(n, w) in &rail {
-            if let Some(n) = n {
-                st.f[n] -= w * st.stop_force;
-            }
-        }
+        rail_react(&rail, &mut st.f, st.stop_force);
         for (i, b) in m.bodies.iter().enumerate() {
             let rb = &mut bodies[b.handle];
             if rb.is_dynamic() {
@@ -310,15 +280,10 @@ impl PrototypeState {
             // body's velocity takes it there in the step. Setting its velocity, not its pose,
             // spares rapier's pose-change handling (measured: a third of the gear's cost).
             let travel = gear.carriage_travel();
-            let ahead: f64 = rail
-                .iter()
-                .filter_map(|&(n, w)| {
-                    n.map(|n| {
-                        let rb = &bodies[m.bodies[n].handle];
-                        w * (rb.translation().z + h * rb.linvel().z - st.start_z[n])
-                    })
-                })
-                .sum();
+            let ahead = rail_sum(&rail, |n, w| {
+                let rb = &bodies[m.bodies[n].handle];
+                w * (rb.translation().z + h * rb.linvel().z - st.start_z[n])
+            });
             let z = st.start_z[c] + ahead + travel;
             let rb = &mut bodies[m.bodies[c].handle];
             rb.set_linvel(DVec3::new(0.0, 0.0, (z - st.z[c]) / h), false);
@@ -345,11 +310,7 @@ impl PrototypeState {
         st.travel = match &st.gear {
             Some(gear) => gear.carriage_travel(),
             None => {
-                let rail = m.rail(st.travel);
-                let u: f64 = rail
-                    .iter()
-                    .filter_map(|&(n, w)| n.map(|n| w * (st.z[n] - st.start_z[n])))
-                    .sum();
+                let u = rail_sum(&m.rail(st.travel), |n, w| w * (st.z[n] - st.start_z[n]));
                 (st.z[c] - st.start_z[c]) - u
             }
         };

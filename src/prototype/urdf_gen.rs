@@ -31,7 +31,7 @@ use super::string::StringElements;
 use super::urdf_loader::{KinematicTree, read_robot, tree_of};
 use crate::gear::GearGeometry;
 use crate::gear::solid::{PINION_DENSITY, PinionSolid};
-use crate::scenario::{Drillstring, MassModel, Scenario, TopConnection, named_meshes};
+use crate::scenario::{Derrick, Drillstring, MassModel, Scenario, TopConnection, named_meshes};
 
 /// The flexible derrick: the mast as a fixed-free bar of `links` axial beam elements (the
 /// legs in parallel, `docs/prototype.md`, "The mast"). Node k (k = 1..N, at `k L / N`) carries
@@ -47,7 +47,7 @@ pub struct DerrickParams {
     /// Axial stiffness of the whole mast k_d (N/m): the legs in parallel, `n_legs E A_leg / L`
     /// (000 §2.1).
     pub stiffness: f64,
-    /// Viscous damping of each element (N s/m) ([`DerrickParams::with_structural_damping`]).
+    /// Viscous damping of each element (N s/m) ([`DerrickParams::of`]).
     pub damping: f64,
     /// Links N the mast is cut into, at least 1 ([`MAST_LINKS`] by default).
     pub links: usize,
@@ -72,14 +72,18 @@ pub const MAST_LINKS: usize = 4;
 pub const MAST_LOG_DECREMENT: f64 = 0.03;
 
 impl DerrickParams {
-    /// The mast of mass `mass` (kg) and stiffness `stiffness` (N/m) in `links` links with the
-    /// structural damping of [`MAST_LOG_DECREMENT`], stiffness-proportional (Rayleigh's `beta K`):
+    /// The mast of the scenario's `[rig.derrick]` in [`MAST_LINKS`] links: 000 §2.1's mass and
+    /// stiffness (`analytical::derrick::DerrickParams::of`), with the structural damping of
+    /// [`MAST_LOG_DECREMENT`], stiffness-proportional (Rayleigh's `beta K`):
     /// each element's damping `c_e = beta k_e` with `beta = 2 zeta_1 / omega_1`, `zeta_1 =
     /// delta / 2 pi` and `omega_1 = (pi/2) sqrt(k_d / m_d)` the bar's first mode, so that mode j
     /// has `zeta_j = zeta_1 omega_j / omega_1` (Clough and Penzien, "Dynamics of Structures",
     /// Rayleigh damping): the first mode damped as the code says, the chain's higher modes,
     /// which its lumping gets least right, more.
-    pub fn with_structural_damping(mass: f64, stiffness: f64, links: usize) -> Self {
+    pub fn of(derrick: &Derrick) -> Self {
+        // Gravity does not enter the mass and the stiffness.
+        let sdof = crate::analytical::derrick::DerrickParams::of(derrick, 0.0);
+        let (mass, stiffness, links) = (sdof.mass, sdof.stiffness, MAST_LINKS);
         let zeta = MAST_LOG_DECREMENT / std::f64::consts::TAU;
         let omega_1 = std::f64::consts::FRAC_PI_2 * (stiffness / mass).sqrt();
         Self {
